@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(hevsim VERSION 0.3.0 DESCRIPTION "Fuel consumption and CO2 of hybrid electric vehicles"
+project(hevsim VERSION 0.4.0 DESCRIPTION "Fuel consumption and CO2 of hybrid electric vehicles"
         HOMEPAGE_URL "https://example.invalid/libhevsim" LANGUAGES C)
 
 include(GNUInstallDirs)

@@ -81,10 +81,26 @@ const summary_field *summary_fields(size_t *count);
 double summary_value(const hev_summary *s, const summary_field *f);
 /* First non-finite field, or NULL when all are finite. */
 const summary_field *summary_nonfinite(const hev_summary *s);
+/* The same for hev_phase_result and hev_procedure_result (not their
+ * struct_size, procedure and name members). */
+const summary_field *phase_fields(size_t *count);
+const summary_field *procedure_fields(size_t *count);
+double field_value(const void *base, const summary_field *f);
+const summary_field *fields_nonfinite(const void *base, const summary_field *f, size_t n);
 
 /* Run results (output_json.c, output_text.c). */
-void write_summary_json(FILE *out, const hev_summary *s, const char *vehicle, const char *cycle);
 void write_summary_text(FILE *out, const hev_summary *s, const char *vehicle, const char *cycle);
+/* With the run's phases (n of them; n = 0 prints none). */
+void write_run_json(FILE *out, const hev_summary *s, const hev_phase_result *ph, int32_t n, const char *vehicle,
+                    const char *cycle);
+void write_phases_text(FILE *out, const hev_phase_result *ph, int32_t n);
+/* ,"phases": [...] of n phase results (output_json.c). */
+void json_phases(FILE *out, const hev_phase_result *ph, int32_t n);
+/* Procedure results (output_json.c, output_text.c). */
+void write_procedure_json(FILE *out, const hev_procedure_result *r, const hev_phase_result *ph, int32_t n,
+                          const char *vehicle, const char *cycle);
+void write_procedure_text(FILE *out, const hev_procedure_result *r, const hev_phase_result *ph, int32_t n,
+                          const char *vehicle, const char *cycle);
 
 /* Trace CSV (output_trace.c). */
 typedef struct trace_csv {

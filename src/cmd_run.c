@@ -19,6 +19,8 @@ typedef struct run_args {
   int cs; /* --cs: search the charge-sustaining s_const */
   int cd; /* --cd: a charge-depleting run */
   const char *repeat; /* --repeat N */
+  const char *procedure; /* --procedure NAME */
+  const char *ice_start; /* --ice-start cold|hot */
   const char **sets; /* --set texts in command-line order */
   int n_sets;
 } run_args;
@@ -60,6 +62,10 @@ static int parse_args(int argc, char **argv, run_args *a) {
       once = &a->initial_soc;
     } else if ((r = cli_opt_value(argc, argv, &i, "run", name = "--repeat", &v)) != 0) {
       once = &a->repeat;
+    } else if ((r = cli_opt_value(argc, argv, &i, "run", name = "--procedure", &v)) != 0) {
+      once = &a->procedure;
+    } else if ((r = cli_opt_value(argc, argv, &i, "run", name = "--ice-start", &v)) != 0) {
+      once = &a->ice_start;
     } else if ((r = cli_opt_value(argc, argv, &i, "run", "--set", &v)) != 0) {
       if (r > 0) {
         const char *eq = strchr(v, '=');
@@ -84,6 +90,11 @@ static int parse_args(int argc, char **argv, run_args *a) {
   if (a->trace_path && !a->trace_path[0])
     return cli_usage_error("run", "empty --trace file name");
   if (a->cs && a->cd) return cli_usage_error("run", "--cs and --cd exclude each other");
+  if (a->procedure && (a->cs || a->cd || a->repeat || a->initial_soc || a->trace_path || a->ice_start))
+    return cli_usage_error("run", "--procedure sets the runs itself: it excludes --cs, --cd, --repeat, "
+                                  "--initial-soc, --ice-start and --trace");
+  if (a->ice_start && strcmp(a->ice_start, "cold") != 0 && strcmp(a->ice_start, "hot") != 0)
+    return cli_usage_error("run", "--ice-start needs cold or hot, got '%s'", a->ice_start);
   return CLI_OK;
 }
 
@@ -154,6 +165,115 @@ static int load_cycle(hev_context *ctx, const char *name, hev_cycle **cycle) {
   return CLI_OK;
 }
 
+/* A zeroed buffer of n phase results, or NULL after reporting. */
+static hev_phase_result *phase_buffer(int64_t n) {
+  hev_phase_result *ph = calloc((size_t)n, sizeof *ph);
+  if (!ph) {
+    cli_error("out of memory");
+    return NULL;
+  }
+  ph[0].struct_size = sizeof *ph;
+  return ph;
+}
+
+/* One hev_run with the options set, and its output. */
+static int simulate_with(const run_args *a, hev_vehicle *veh, const hev_cycle *cycle, hev_run_options *opts_p,
+                         hev_summary *sum, trace_csv *trace, const hev_phase_result *ph, const char *vehicle_label) {
+  if (a->trace_path && trace_csv_open(trace, a->trace_path) != 0) return CLI_INTERNAL;
+  int st = hev_run(veh, cycle, opts_p, sum, a->trace_path ? trace_csv_row : NULL, trace);
+  if (trace->failed) {
+    trace_csv_close(trace);
+    return CLI_INTERNAL;
+  }
+  if (a->trace_path && trace_csv_close(trace) != 0) return CLI_INTERNAL;
+  if (st != HEV_OK) return cli_report(st, hev_vehicle_error(veh), NULL);
+
+  if (a->json)
+    write_run_json(stdout, sum, ph, sum->n_phases, vehicle_label, a->cycle);
+  else {
+    write_summary_text(stdout, sum, vehicle_label, a->cycle);
+    if (sum->n_phases > 1) write_phases_text(stdout, ph, sum->n_phases);
+  }
+
+  const summary_field *bad = summary_nonfinite(sum);
+  if (bad) {
+    cli_error("internal error: result %s is not a finite number", bad->name);
+    return CLI_INTERNAL;
+  }
+  if (sum->trace_deficit_steps > 0)
+    cli_warning("the vehicle could not follow the cycle in %ld of %ld steps "
+                "(%.3g kWh not delivered)",
+                (long)sum->trace_deficit_steps, (long)sum->n_steps, sum->deficit_energy_kWh);
+  switch (sum->cs_status) {
+    case HEV_CS_ALWAYS_CHARGES:
+      cli_warning("no s_const balances the battery: it gains charge at every s tried down to %.4g (delta SoC "
+                  "%+.5f there); the run shown has delta SoC %+.5f",
+                  sum->cs_s_lo, sum->cs_delta_soc_lo, sum->delta_soc);
+      break;
+    case HEV_CS_ALWAYS_DISCHARGES:
+      cli_warning("no s_const balances the battery: it loses charge at every s tried up to %.4g (delta SoC "
+                  "%+.5f there); the run shown has delta SoC %+.5f",
+                  sum->cs_s_hi, sum->cs_delta_soc_hi, sum->delta_soc);
+      break;
+    case HEV_CS_JUMP:
+      cli_warning("no s_const balances the battery within the tolerance: delta SoC jumps from %+.5f at s = %.6g "
+                  "to %+.5f at s = %.6g (the controller's discrete choices); the run shown, the closer one, has "
+                  "delta SoC %+.5f",
+                  sum->cs_delta_soc_lo, sum->cs_s_lo, sum->cs_delta_soc_hi, sum->cs_s_hi, sum->delta_soc);
+      break;
+    case HEV_CS_UNCONVERGED:
+      cli_warning("the charge-sustaining search ran out of runs: delta SoC %+.5f at s = %.6g, %+.5f at s = %.6g; "
+                  "the run shown has delta SoC %+.5f",
+                  sum->cs_delta_soc_lo, sum->cs_s_lo, sum->cs_delta_soc_hi, sum->cs_s_hi, sum->delta_soc);
+      break;
+    default: break;
+  }
+  return CLI_OK;
+}
+
+
+/* The procedure and print; the handles are owned by the caller. */
+static int run_procedure(const run_args *a, hev_vehicle *veh, const hev_cycle *cycle) {
+  hev_procedure_options po = HEV_PROCEDURE_OPTIONS_INIT;
+  hev_procedure_result r = {0};
+  r.struct_size = sizeof r;
+  int32_t p;
+  if (hev_procedure_from_name(a->procedure, &p) != HEV_OK)
+    return cli_usage_error("run", "--procedure needs wltp, phev-wltp, ftp75, hwfet or us06, got '%s'", a->procedure);
+  po.procedure = p;
+  po.cycle = cycle;
+  /* room for the phases of the longest charge-depleting test */
+  enum { PHASE_ROOM = 64 * 8 };
+  hev_phase_result *ph = phase_buffer(PHASE_ROOM);
+  if (!ph) return CLI_INTERNAL;
+  po.phases = ph;
+  po.phase_capacity = PHASE_ROOM;
+  int st = hev_procedure_run(veh, &po, &r);
+  if (st != HEV_OK) {
+    free(ph);
+    return cli_report(st, hev_vehicle_error(veh), NULL);
+  }
+  const char *vehicle_label = a->vehicle_file ? a->vehicle_file : a->preset;
+  const char *cycle_label = a->cycle ? a->cycle : "(the procedure's)";
+  int32_t n = r.n_phases < PHASE_ROOM ? r.n_phases : PHASE_ROOM;
+  if (a->json)
+    write_procedure_json(stdout, &r, ph, n, vehicle_label, cycle_label);
+  else
+    write_procedure_text(stdout, &r, ph, n, vehicle_label, cycle_label);
+  size_t nf;
+  const summary_field *f = procedure_fields(&nf), *bad = fields_nonfinite(&r, f, nf);
+  free(ph);
+  if (bad) {
+    cli_error("internal error: result %s is not a finite number", bad->name);
+    return CLI_INTERNAL;
+  }
+  if (r.procedure != HEV_PROCEDURE_PHEV_WLTP && r.cs_status > HEV_CS_BALANCED)
+    cli_warning("the balanced run did not balance the battery (delta SoC %+.5f): see cs_status", r.balanced_delta_soc);
+  if (r.procedure == HEV_PROCEDURE_PHEV_WLTP && !r.cd_break_off_reached)
+    cli_warning("the charge-depleting test did not reach the break-off criterion in %d cycles", (int)r.cd_cycles);
+  return CLI_OK;
+}
+
 /* Simulate and print; the handles are owned by the caller. */
 static int simulate(const run_args *a, hev_vehicle *veh, const hev_cycle *cycle, double soc) {
   hev_run_options opts = HEV_RUN_OPTIONS_INIT;
@@ -164,6 +284,7 @@ static int simulate(const run_args *a, hev_vehicle *veh, const hev_cycle *cycle,
   opts.initial_soc = soc;
   opts.charge_sustaining = a->cs;
   opts.charge_depleting = a->cd;
+  if (a->ice_start) opts.ice_start = strcmp(a->ice_start, "hot") == 0 ? HEV_ICE_START_HOT : HEV_ICE_START_COLD;
   if (a->repeat) {
     char *end;
     long n = strtol(a->repeat, &end, 10);
@@ -174,57 +295,17 @@ static int simulate(const run_args *a, hev_vehicle *veh, const hev_cycle *cycle,
     }
     opts.repeat = (int32_t)n;
   }
-
-  if (a->trace_path && trace_csv_open(&trace, a->trace_path) != 0) return CLI_INTERNAL;
-  int st = hev_run(veh, cycle, &opts, &sum, a->trace_path ? trace_csv_row : NULL, &trace);
-  if (trace.failed) {
-    trace_csv_close(&trace);
-    return CLI_INTERNAL;
-  }
-  if (a->trace_path && trace_csv_close(&trace) != 0) return CLI_INTERNAL;
-  if (st != HEV_OK) return cli_report(st, hev_vehicle_error(veh), NULL);
-
-  if (a->json)
-    write_summary_json(stdout, &sum, vehicle_label, a->cycle);
-  else
-    write_summary_text(stdout, &sum, vehicle_label, a->cycle);
-
-  const summary_field *bad = summary_nonfinite(&sum);
-  if (bad) {
-    cli_error("internal error: result %s is not a finite number", bad->name);
-    return CLI_INTERNAL;
-  }
-  if (sum.trace_deficit_steps > 0)
-    cli_warning("the vehicle could not follow the cycle in %ld of %ld steps "
-                "(%.3g kWh not delivered)",
-                (long)sum.trace_deficit_steps, (long)sum.n_steps, sum.deficit_energy_kWh);
-  switch (sum.cs_status) {
-    case HEV_CS_ALWAYS_CHARGES:
-      cli_warning("no s_const balances the battery: it gains charge at every s tried down to %.4g (delta SoC "
-                  "%+.5f there); the run shown has delta SoC %+.5f",
-                  sum.cs_s_lo, sum.cs_delta_soc_lo, sum.delta_soc);
-      break;
-    case HEV_CS_ALWAYS_DISCHARGES:
-      cli_warning("no s_const balances the battery: it loses charge at every s tried up to %.4g (delta SoC "
-                  "%+.5f there); the run shown has delta SoC %+.5f",
-                  sum.cs_s_hi, sum.cs_delta_soc_hi, sum.delta_soc);
-      break;
-    case HEV_CS_JUMP:
-      cli_warning("no s_const balances the battery within the tolerance: delta SoC jumps from %+.5f at s = %.6g "
-                  "to %+.5f at s = %.6g (the controller's discrete choices); the run shown, the closer one, has "
-                  "delta SoC %+.5f",
-                  sum.cs_delta_soc_lo, sum.cs_s_lo, sum.cs_delta_soc_hi, sum.cs_s_hi, sum.delta_soc);
-      break;
-    case HEV_CS_UNCONVERGED:
-      cli_warning("the charge-sustaining search ran out of runs: delta SoC %+.5f at s = %.6g, %+.5f at s = %.6g; "
-                  "the run shown has delta SoC %+.5f",
-                  sum.cs_delta_soc_lo, sum.cs_s_lo, sum.cs_delta_soc_hi, sum.cs_s_hi, sum.delta_soc);
-      break;
-    default: break;
-  }
-  return CLI_OK;
+  hev_cycle_info ci = HEV_CYCLE_INFO_INIT;
+  hev_cycle_get_info(cycle, &ci);
+  int64_t n_ph = (int64_t)(ci.n_phases > 0 ? ci.n_phases : 1) * (opts.repeat > 0 ? opts.repeat : 1);
+  hev_phase_result *ph = phase_buffer(n_ph);
+  if (!ph) return CLI_INTERNAL;
+  opts.phases = ph;
+  opts.phase_capacity = n_ph;
+  int rc = simulate_with(a, veh, cycle, &opts, &sum, &trace, ph, vehicle_label);
+  free(ph);
+  return rc;
 }
-
 int cmd_run(int argc, char **argv) {
   run_args a = {0};
   hev_context *ctx = NULL;
@@ -246,7 +327,7 @@ int cmd_run(int argc, char **argv) {
   }
   if (rc != CLI_OK) goto done;
   if (!a.vehicle_file && !a.preset) a.preset = DEFAULT_PRESET;
-  if (!a.cycle) a.cycle = DEFAULT_CYCLE;
+  if (!a.cycle && !a.procedure) a.cycle = DEFAULT_CYCLE;
   if (a.initial_soc && (rc = parse_soc(a.initial_soc, &soc)) != CLI_OK) goto done;
 
   int st = hev_context_create(NULL, &ctx);
@@ -260,8 +341,8 @@ int cmd_run(int argc, char **argv) {
     rc = cli_report(st, hev_last_error(ctx), a.vehicle_file);
     goto done;
   }
-  if ((rc = load_cycle(ctx, a.cycle, &cycle)) != CLI_OK) goto done;
-  rc = simulate(&a, veh, cycle, soc);
+  if (a.cycle && (rc = load_cycle(ctx, a.cycle, &cycle)) != CLI_OK) goto done;
+  rc = a.procedure ? run_procedure(&a, veh, cycle) : simulate(&a, veh, cycle, soc);
 
 done:
   hev_cycle_destroy(cycle);

@@ -64,18 +64,57 @@ void json_number(FILE *out, double x) {
   fputs(buf, out);
 }
 
-void write_summary_json(FILE *out, const hev_summary *s, const char *vehicle, const char *cycle) {
-  size_t n;
-  const summary_field *f = summary_fields(&n);
+/* "fields" of base at the current level: ,\n<indent>"name": value ... */
+static void json_fields(FILE *out, const void *base, const summary_field *f, size_t n, const char *indent, int first) {
+  for (size_t i = 0; i < n; i++) {
+    fprintf(out, "%s\n%s\"%s\": ", first && i == 0 ? "" : ",", indent, f[i].name);
+    json_number(out, field_value(base, &f[i]));
+  }
+}
+
+void json_phases(FILE *out, const hev_phase_result *ph, int32_t n) {
+  size_t nf;
+  const summary_field *f = phase_fields(&nf);
+  fputs(",\n  \"phases\": [", out);
+  for (int32_t k = 0; k < n; k++) {
+    fputs(k ? ",\n    {\n      \"name\": " : "\n    {\n      \"name\": ", out);
+    json_string(out, ph[k].name);
+    json_fields(out, &ph[k], f, nf, "      ", 0);
+    fputs("\n    }", out);
+  }
+  fputs(n ? "\n  ]" : "]", out);
+}
+
+/* {"hevsim_version", "vehicle", ["procedure",] "cycle" */
+static void json_head(FILE *out, const char *vehicle, const char *procedure, const char *cycle) {
   fputs("{\n  \"hevsim_version\": ", out);
   json_string(out, hev_version_string());
   fputs(",\n  \"vehicle\": ", out);
   json_string(out, vehicle);
+  if (procedure) {
+    fputs(",\n  \"procedure\": ", out);
+    json_string(out, procedure);
+  }
   fputs(",\n  \"cycle\": ", out);
   json_string(out, cycle);
-  for (size_t i = 0; i < n; i++) {
-    fprintf(out, ",\n  \"%s\": ", f[i].name);
-    json_number(out, summary_value(s, &f[i]));
-  }
+}
+
+void write_run_json(FILE *out, const hev_summary *s, const hev_phase_result *ph, int32_t n, const char *vehicle,
+                    const char *cycle) {
+  size_t nf;
+  const summary_field *f = summary_fields(&nf);
+  json_head(out, vehicle, NULL, cycle);
+  json_fields(out, s, f, nf, "  ", 0);
+  json_phases(out, ph, n);
+  fputs("\n}\n", out);
+}
+
+void write_procedure_json(FILE *out, const hev_procedure_result *r, const hev_phase_result *ph, int32_t n,
+                          const char *vehicle, const char *cycle) {
+  size_t nf;
+  const summary_field *f = procedure_fields(&nf);
+  json_head(out, vehicle, hev_procedure_name(r->procedure), cycle);
+  json_fields(out, r, f, nf, "  ", 0);
+  json_phases(out, ph, n);
   fputs("\n}\n", out);
 }

@@ -405,6 +405,37 @@ typedef struct hev_state {
   int32_t reserved2;
 } hev_state;
 
+/** The ICE temperature at the start of a run (hev_run_options.ice_start,
+ * since 0.4.0). */
+enum hev_ice_start {
+  HEV_ICE_START_VEHICLE = 0, /**< the vehicle's ice.initial_temperature_C (default: ambient, a cold start) */
+  HEV_ICE_START_COLD = 1,    /**< at ambient_C: the cold start of the WLTP type 1 test and of FTP-75 bag 1 */
+  HEV_ICE_START_HOT = 2,     /**< at ice.thermal.thermostat_C: a warmed-up ICE (HWFET, US06) */
+  HEV_ICE_START_GIVEN = 3    /**< at hev_run_options.ice_temperature_C */
+};
+
+/** The results of one phase of a run (since 0.4.0; docs/outputs.md). A run
+ * with repeats has one per phase of every repeat. */
+typedef struct hev_phase_result {
+  uint32_t struct_size;
+  int32_t cycle_index;         /**< which drive of the cycle, 0-based (hev_run_options.repeat) */
+  int32_t phase_index;         /**< the phase's index in the cycle (hev_cycle_get_phase); 0 for a cycle without */
+  int32_t reserved;
+  const char *name;            /**< "low", "bag1", ...; the cycle's name for a cycle without phases (lives as long
+                                    as the cycle; for a procedure's own cycle, until the vehicle runs the next
+                                    procedure or is destroyed) */
+  double t_start_s, t_end_s;   /**< run time at its start and end (repeats count on) */
+  double distance_km;
+  double fuel_g;
+  double co2_g;
+  double co2_g_per_km;         /**< 0 below 1 m */
+  double fuel_l_per_100km;     /**< by GTR 15 Annex 7 from co2_g_per_km */
+  double fuel_energy_J;        /**< fuel mass * lower heating value */
+  double delta_e_reess_Wh;     /**< traction battery energy change, > 0 charged */
+  double ice_on_time_s;
+  double wheel_energy_pos_kWh; /**< positive demanded wheel energy: the phase's energy demand */
+} hev_phase_result;
+
 /** Run options. Fields left at their INIT values mean "spec default". */
 typedef struct hev_run_options {
   uint32_t struct_size;
@@ -424,9 +455,17 @@ typedef struct hev_run_options {
                                  ICE that is off while the SoC is above the CS level; the summary reports the
                                  charge-depleting and the charge-sustaining parts. Excludes charge_sustaining. */
   int32_t repeat;           /**< drive the cycle this many times back to back (1..1000; 0 means 1) */
+  /* since 0.4.0 */
+  int32_t ice_start;        /**< enum hev_ice_start: the ICE temperature at the start of the run */
+  int32_t reserved3;
+  double ice_temperature_C; /**< with HEV_ICE_START_GIVEN: the ICE temperature at the start, -40..150 degC */
+  hev_phase_result *phases; /**< optional caller buffer: one hev_phase_result per phase driven (a cycle without
+                                 phases counts as one), in order; set phases[0].struct_size =
+                                 sizeof(hev_phase_result) */
+  int64_t phase_capacity;   /**< elements in phases; HEV_ERR_ARG if too few (hev_summary.n_phases tells) */
 } hev_run_options;
 
-#define HEV_RUN_OPTIONS_INIT {sizeof(hev_run_options), -1.0, 0, 0, 0, 0, 0.0, 0.0, 0, 1}
+#define HEV_RUN_OPTIONS_INIT {sizeof(hev_run_options), -1.0, 0, 0, 0, 0, 0.0, 0.0, 0, 1, 0, 0, 0.0, 0, 0}
 
 /** Results of a run. Every field is defined in docs/outputs.md. */
 typedef struct hev_summary {
@@ -490,6 +529,10 @@ typedef struct hev_summary {
   double cs_part_delta_e_reess_Wh;
   double time_supervisor_s[6];  /**< time in each enum hev_supervisor_state */
   double time_propulsion_s[4];  /**< time in each enum hev_propulsion_mode */
+  /* since 0.4.0 */
+  int32_t n_phases;             /**< phase results of the run (written to hev_run_options.phases if given) */
+  int32_t ice_start;            /**< enum hev_ice_start of the run */
+  double ice_start_temperature_C; /**< the ICE temperature it started from (hybrids; 0 for a conventional vehicle) */
 } hev_summary;
 
 /** Per-step trace callback: return 0 to go on, non-zero to stop the run
@@ -527,6 +570,99 @@ HEV_API int hev_run(hev_vehicle *vehicle, const hev_cycle *cycle, const hev_run_
  * HEV_OK, or HEV_ERR_ARG (NULL, or out->struct_size below hev_summary's first
  * published size). */
 HEV_API int hev_get_summary(const hev_vehicle *vehicle, hev_summary *out);
+
+/* ------------------------------------------------------------ procedures */
+
+/** Test procedures (since 0.4.0; docs/procedures.md). */
+enum hev_procedure {
+  HEV_PROCEDURE_WLTP = 0,      /**< WLTP type 1 test, charge-sustaining: cold-start WLTC, RCB correction */
+  HEV_PROCEDURE_PHEV_WLTP = 1, /**< plug-in WLTP: charge-depleting test to the break-off criterion, the
+                                    charge-sustaining test, utility-factor weighting */
+  HEV_PROCEDURE_FTP75 = 2,     /**< EPA FTP-75: cold-start bag 1, bags 2 and 3, 0.43 / 0.57 weighting */
+  HEV_PROCEDURE_HWFET = 3,     /**< EPA highway fuel economy test, warmed-up ICE */
+  HEV_PROCEDURE_US06 = 4       /**< EPA US06, warmed-up ICE */
+};
+
+/** Outcome of the RCB regression (hev_procedure_result.rcb_regression_status). */
+enum hev_rcb_regression {
+  HEV_RCB_REGRESSION_OK = 0,         /**< K_CO2 fitted */
+  HEV_RCB_REGRESSION_TOO_FEW = 1,    /**< fewer than two runs inside the battery's SoC window */
+  HEV_RCB_REGRESSION_ONE_SIDED = 2,  /**< no run discharged, or none charged: the regulation needs both */
+  HEV_RCB_REGRESSION_DEGENERATE = 3, /**< the runs' delta E do not spread */
+  HEV_RCB_REGRESSION_NOT_RUN = 4     /**< no traction battery */
+};
+
+/** "wltp", "phev-wltp", "ftp75", "hwfet", "us06"; NULL for an unknown value. */
+HEV_API const char *hev_procedure_name(int32_t procedure);
+/** The enum hev_procedure of a name. HEV_OK, HEV_ERR_ARG (NULL), HEV_ERR_NOT_FOUND. */
+HEV_API int hev_procedure_from_name(const char *name, int32_t *procedure);
+
+/** Procedure options. Fields left at their INIT values mean the documented default. */
+typedef struct hev_procedure_options {
+  uint32_t struct_size;
+  int32_t procedure;         /**< enum hev_procedure */
+  const hev_cycle *cycle;    /**< NULL: the procedure's (wltc3b; ftp75; hwfet; us06) */
+  double rcb_efficiency;     /**< eta of the Willans correction; <= 0: 0.67 (docs/procedures.md) */
+  double rcb_soc_step;       /**< initial SoCs of the regression: the vehicle's +- 1 and 2 steps; <= 0: 0.05 */
+  double cs_tolerance;       /**< |delta SoC| of the balanced run; <= 0: 0.0005 */
+  int32_t max_cd_cycles;     /**< phev-wltp: most cycles the charge-depleting test drives (1..1000; 0: 64) */
+  int32_t reserved;
+  hev_phase_result *phases;  /**< optional: the phases of the test (phev-wltp: its charge-depleting test); set
+                                  phases[0].struct_size = sizeof(hev_phase_result) */
+  int64_t phase_capacity;    /**< elements in phases: at most this many are written (n_phases says how many
+                                  there were) */
+} hev_procedure_options;
+
+#define HEV_PROCEDURE_OPTIONS_INIT {sizeof(hev_procedure_options), 0, 0, 0.0, 0.0, 0.0, 0, 0, 0, 0}
+
+/** Results of a procedure; every field is defined in docs/procedures.md. */
+typedef struct hev_procedure_result {
+  uint32_t struct_size;
+  int32_t procedure;             /**< enum hev_procedure */
+  int32_t n_phases;              /**< phase results of the test (options.phases holds the first phase_capacity) */
+  int32_t rcb_applies;           /**< 1: the battery was discharged beyond the RCB criterion's threshold */
+  int32_t rcb_regression_status; /**< enum hev_rcb_regression */
+  int32_t rcb_runs;              /**< runs of the regression */
+  int32_t cs_status;             /**< enum hev_cs_status of the balanced run */
+  int32_t cs_runs;               /**< runs of its s_const search */
+  double distance_km;            /**< of the test (the charge-sustaining test for phev-wltp) */
+  double co2_g_per_km;           /**< the headline result of the procedure */
+  double fuel_l_per_100km;       /**< from co2_g_per_km by GTR 15 Annex 7 */
+  double co2_g_per_mi;           /**< co2_g_per_km in g/mi */
+  double fuel_mpg;               /**< fuel_l_per_100km in miles per US gallon */
+  double cs_co2_g_per_km;        /**< charge-sustaining test, uncorrected */
+  double cs_delta_e_reess_Wh;    /**< its battery energy balance (> 0 charged) */
+  double cs_fuel_energy_MJ;      /**< its fuel energy */
+  double rcb_criterion_percent;  /**< 100 |delta E| / fuel energy */
+  double rcb_threshold_percent;  /**< 0.5, 1 or 1.5 by the phases driven */
+  double rcb_k_co2_g_per_km_per_Wh; /**< K_CO2 of the regression (4 significant digits) */
+  double co2_rcb_regression_g_per_km; /**< corrected to delta E = 0 by the regression */
+  double co2_rcb_willans_g_per_km;    /**< corrected by the Willans factor */
+  double co2_balanced_g_per_km;  /**< the run whose s_const balances the battery */
+  double balanced_delta_soc;
+  double balanced_s_const;
+  /* plug-ins (phev-wltp) */
+  int32_t cd_cycles;             /**< cycles the charge-depleting test drove, the confirmation cycle included */
+  int32_t cd_transition_cycle;   /**< n, 1-based: the cycle before the first below the break-off criterion */
+  int32_t cd_break_off_reached;  /**< 0: max_cd_cycles ran out first (then every cycle counts as depleting) */
+  int32_t reserved1;
+  double cd_range_km;            /**< R_CDC: distance to the end of the transition cycle */
+  double cd_electric_range_km;   /**< distance until the SoC came down to the CS level */
+  double uf_sum;                 /**< utility factor of R_CDC: the sum of the phases' fractional UFs */
+  double co2_cd_g_per_km;        /**< UF-weighted mean over the charge-depleting phases */
+  double co2_weighted_g_per_km;  /**< sum UF_j CO2_j + (1 - sum UF_j) CO2_CS */
+  double fuel_weighted_l_per_100km;
+  double ec_cd_Wh_per_km;        /**< UF-weighted mean battery energy per km over the depleting phases */
+  double ec_weighted_Wh_per_km;  /**< sum UF_j EC_j (battery energy: no charger losses) */
+} hev_procedure_result;
+
+/** Run a test procedure on vehicle and fill result (docs/procedures.md).
+ * Runs the vehicle several times (hev_run) and allocates through the
+ * vehicle's context (cycles, the charge-depleting test's phases).
+ * HEV_OK, HEV_ERR_ARG, HEV_ERR_RANGE, HEV_ERR_NOMEM, HEV_ERR_UNSUPPORTED
+ * (phev-wltp without a traction battery), HEV_ERR_SIMULATION. */
+HEV_API int hev_procedure_run(hev_vehicle *vehicle, const hev_procedure_options *options,
+                              hev_procedure_result *result);
 
 #ifdef __cplusplus
 }

@@ -80,6 +80,9 @@ int hev__check_struct_size(uint32_t struct_size, size_t minimum);
 #define HEV__STATE_V0_SIZE (offsetof(hev_state, em_power_el_W) + sizeof(double) * HEV_EM_COUNT)
 /* Most repetitions of a cycle in one run (hev_run_options.repeat). */
 #define HEV__MAX_REPEAT 1000
+#define HEV__PHASE_RESULT_V0_SIZE (offsetof(hev_phase_result, wheel_energy_pos_kWh) + sizeof(double))
+#define HEV__PROCEDURE_OPTIONS_V0_SIZE (offsetof(hev_procedure_options, phase_capacity) + sizeof(int64_t))
+#define HEV__PROCEDURE_RESULT_V0_SIZE (offsetof(hev_procedure_result, ec_weighted_Wh_per_km) + sizeof(double))
 #define HEV__SUMMARY_V0_SIZE (offsetof(hev_summary, soc_end) + sizeof(double))
 
 #endif /* HEV_CORE_CORE_H */

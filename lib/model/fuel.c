@@ -32,16 +32,22 @@
 #define E_LHV(v) BLEND_LHV(MASS_FRACTION((v), RHO_ETHANOL, RHO_GASOLINE), LHV_ETHANOL, LHV_GASOLINE)
 #define B_LHV(v) BLEND_LHV(MASS_FRACTION((v), RHO_BIODIESEL, RHO_DIESEL), LHV_BIODIESEL, LHV_DIESEL)
 
-/* name, compression ignition, LHV, CO2 per g, density (kg/l), k, HC factor.
+/* Willans factors of the 2013 GTR draft's Table A6.App2/2, g CO2/kWh,
+ * per MJ (/ 3.6); E10 and B7 are not in that table: the values CO2MPAS uses
+ * for gasoline and diesel (docs/model/fuel.md section 5). */
+#define PER_MJ(g_per_kWh) ((g_per_kWh) / 3.6)
+
+/* name, compression ignition, LHV, CO2 per g, density (kg/l), k, HC factor,
+ * Willans natural aspiration, Willans pressure charged.
  * Densities: middle of the reference-fuel range where one was seen. */
 static const hev__fuel k_fuels[] = {
-    {"petrol_e10", 0, E_LHV(0.10), CO2_PER_FUEL(0.1206), 0.7495, 0.1206, 0.829},
-    {"petrol_e5", 0, E_LHV(0.05), CO2_PER_FUEL(0.118), 0.7495, 0.118, 0.848},
-    {"petrol_e0", 0, LHV_GASOLINE, CO2_PER_FUEL(0.1155), 0.745, 0.1155, 0.866},
-    {"diesel_b7", 1, B_LHV(0.07), CO2_PER_FUEL(0.1165), 0.835, 0.1165, 0.858},
-    {"diesel_b5", 1, B_LHV(0.05), CO2_PER_FUEL(0.1163), 0.835, 0.1163, 0.860},
-    {"diesel_b0", 1, LHV_DIESEL, CO2_PER_FUEL(0.1156), 0.835, 0.1156, 0.865},
-    {"lpg", 0, LHV_LPG, CO2_PER_FUEL(0.1212), 0.538, 0.1212, 0.825},
+    {"petrol_e10", 0, E_LHV(0.10), CO2_PER_FUEL(0.1206), 0.7495, 0.1206, 0.829, 174.0, 184.0},
+    {"petrol_e5", 0, E_LHV(0.05), CO2_PER_FUEL(0.118), 0.7495, 0.118, 0.848, PER_MJ(628.0), PER_MJ(666.0)},
+    {"petrol_e0", 0, LHV_GASOLINE, CO2_PER_FUEL(0.1155), 0.745, 0.1155, 0.866, PER_MJ(630.0), PER_MJ(668.0)},
+    {"diesel_b7", 1, B_LHV(0.07), CO2_PER_FUEL(0.1165), 0.835, 0.1165, 0.858, 161.0, 161.0},
+    {"diesel_b5", 1, B_LHV(0.05), CO2_PER_FUEL(0.1163), 0.835, 0.1163, 0.860, PER_MJ(581.0), PER_MJ(581.0)},
+    {"diesel_b0", 1, LHV_DIESEL, CO2_PER_FUEL(0.1156), 0.835, 0.1156, 0.865, PER_MJ(581.0), PER_MJ(581.0)},
+    {"lpg", 0, LHV_LPG, CO2_PER_FUEL(0.1212), 0.538, 0.1212, 0.825, PER_MJ(557.0), PER_MJ(591.0)},
 };
 #define N_FUELS ((int32_t)(sizeof k_fuels / sizeof k_fuels[0]))
 

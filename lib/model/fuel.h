@@ -15,6 +15,9 @@ typedef struct hev__fuel {
   /* GTR 15 Annex 7 para. 6: FC [l/100 km] = (k / rho) * (h*HC + 0.429*CO + 0.273*CO2) */
   double gtr_k;
   double gtr_hc;
+  /* Willans factors, g CO2 per MJ of electric energy, for natural
+   * aspiration and pressure charging (docs/model/fuel.md section 5) */
+  double willans_na_g_per_MJ, willans_charged_g_per_MJ;
 } hev__fuel;
 
 /* NULL if unknown. */

@@ -3,6 +3,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "cycle/cycle.h"
 #include "sim/vehicle.h"
 #include "spec/params.h"
 
@@ -17,6 +18,9 @@ int hev__vehicle_build(struct hev_vehicle *v, const struct hev_spec *s, hev__err
   if (!v->fuel)
     return hev__fail(err, HEV_ERR_INCONSISTENT, "fuel.type: '%s' has no fuel data", hev__spec_str(s, HEV__K_FUEL));
   v->fuel_density_kg_per_l = hev__spec_num(s, HEV__K_FUEL_DENSITY);
+  v->willans_g_per_MJ = strcmp(hev__spec_str(s, HEV__K_ICE_ASPIRATION), "charged") == 0
+                            ? v->fuel->willans_charged_g_per_MJ
+                            : v->fuel->willans_na_g_per_MJ;
 
   hev__powertrain *pt = &v->pt;
   hev__road_init(&pt->road, hev__spec_num(s, HEV__K_MASS), hev__spec_num(s, HEV__K_ROTATING_MASS_FRACTION),
@@ -65,6 +69,8 @@ void hev__vehicle_release(struct hev_vehicle *v) {
   hev__free(&v->alloc, v->cols);
   hev__free(&v->alloc, v->hstep);
   hev__free(&v->alloc, v->cand_mem);
+  hev__cycle_free(v->procedure_cycle);
+  v->procedure_cycle = NULL;
   v->cand_mem = NULL;
   v->cols = NULL;
   v->hstep = NULL;

@@ -24,7 +24,7 @@ void hev__vehicle_reset(struct hev_vehicle *v, double time0_s) {
   /* key-on: the ICE off, cold (or as given), no minimum off time to serve */
   v->ice_state.on = 0;
   v->ice_state.time_in_state_s = INFINITY;
-  v->ice_state.temperature_C = v->pt.ice_t0_C;
+  v->ice_state.temperature_C = v->ice_t0_C;
   v->ice_state.speed_rpm = 0.0;
   v->ice_state.power_W = 0.0;
   v->state.time_s = time0_s;

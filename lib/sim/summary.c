@@ -13,6 +13,28 @@
 #define KWH 3.6e6
 #define MIN_DISTANCE_M 1.0
 
+void hev__vehicle_phase(const struct hev_vehicle *v, const hev__totals *from, const hev__totals *to,
+                        hev_phase_result *out) {
+  uint32_t size = out->struct_size;
+  hev_phase_result p;
+  memset(&p, 0, sizeof p);
+  p.struct_size = size;
+  p.t_start_s = from->time_s;
+  p.t_end_s = to->time_s;
+  double d_m = to->distance_m - from->distance_m;
+  p.distance_km = d_m / 1000.0;
+  p.fuel_g = to->fuel_g - from->fuel_g;
+  p.co2_g = p.fuel_g * v->fuel->co2_g_per_g;
+  int moved = d_m >= MIN_DISTANCE_M;
+  p.co2_g_per_km = moved ? p.co2_g / p.distance_km : 0.0;
+  p.fuel_l_per_100km = moved ? hev__fuel_l_per_100km(v->fuel, p.co2_g_per_km, v->fuel_density_kg_per_l) : 0.0;
+  p.fuel_energy_J = to->fuel_energy_J - from->fuel_energy_J;
+  p.delta_e_reess_Wh = (to->storage_J - from->storage_J) / 3600.0;
+  p.ice_on_time_s = to->ice_on_s - from->ice_on_s;
+  p.wheel_energy_pos_kWh = (to->wheel_pos_J - from->wheel_pos_J) / KWH;
+  memcpy(out, &p, size < sizeof p ? size : sizeof p);
+}
+
 void hev__vehicle_summary(const struct hev_vehicle *v, hev_summary *out) {
   const hev__totals *t = &v->tot;
   hev_summary s;
@@ -86,6 +108,9 @@ void hev__vehicle_summary(const struct hev_vehicle *v, hev_summary *out) {
     s.cs_part_co2_g = s.cs_part_fuel_g * g_co2;
     s.cs_part_delta_e_reess_Wh = (t->storage_J - cd->storage_J) / 3600.0;
   }
+  s.n_phases = v->drives * v->phases_per_drive;
+  s.ice_start = v->ice_start;
+  s.ice_start_temperature_C = v->pt.hybrid ? v->ice_t0_C : 0.0;
   s.cs_status = v->cs_status;
   s.cs_s_lo = v->cs_s_lo;
   s.cs_delta_soc_lo = v->cs_g_lo;

@@ -38,6 +38,7 @@ struct hev_vehicle {
   hev__powertrain pt;
   const hev__fuel *fuel;
   double fuel_density_kg_per_l;
+  double willans_g_per_MJ; /* of the fuel and ice.aspiration (the charge-balance correction) */
   hev_state state;  /* the library's full-size copy */
   double time0_s;   /* time of the first sample (hev_run), 0 for hev_step */
   hev__totals tot;
@@ -61,6 +62,11 @@ struct hev_vehicle {
   int32_t repeats;                /* times the cycle is driven */
   hev__totals cd_tot;             /* the totals when the CS level was reached */
   hev__ice_state ice_state; /* the ICE manager's view: on, time in state, temperature */
+  int32_t ice_start;        /* enum hev_ice_start of the run */
+  double ice_t0_C;          /* the ICE temperature the run starts from */
+  int32_t drives;           /* drives of the cycle since the reset (lib/sim/run.c) */
+  int32_t phases_per_drive; /* phase results per drive of the run's cycle; 0 for hev_step */
+  struct hev_cycle *procedure_cycle; /* the last procedure's own cycle: its phase names are in the results */
 };
 
 /* Build from a validated spec; on failure err names the key. */
@@ -70,6 +76,10 @@ void hev__vehicle_reset(struct hev_vehicle *v, double time0_s);
 /* One step with checked inputs. */
 int hev__vehicle_step(struct hev_vehicle *v, double dt_s, double speed_mps, double accel_mps2,
                       double slope_percent);
+/* The results of the phase between the totals `from` and `to`; fills
+ * everything but cycle_index, phase_index and name. */
+void hev__vehicle_phase(const struct hev_vehicle *v, const hev__totals *from, const hev__totals *to,
+                        hev_phase_result *out);
 /* The summary of the totals (the energy audit included). */
 void hev__vehicle_summary(const struct hev_vehicle *v, hev_summary *out);
 

@@ -79,6 +79,8 @@
       "Test-fuel density used for l/100 km (GTR 15 Annex 7 para. 6). Default: the reference fuel's (docs/model/fuel.md).") \
   CHO(ICE_FAMILY, "ice.family", "si|atkinson|diesel", "derived", \
       "Family of the default normalised fuel map. Default: diesel for diesel fuels, else si.") \
+  CHO(ICE_ASPIRATION, "ice.aspiration", "natural|charged", "natural", \
+      "Natural aspiration or pressure charging: selects the Willans factor of the charge-balance correction (docs/procedures.md).") \
   NUM(ICE_POWER, "ice.rated_power_kW", "kW", 100.0, 1.0, 2000.0, 0, \
       "Rated (maximum) brake power of the ICE.") \
   NUM(ICE_RATED_SPEED, "ice.rated_speed_rpm", "rpm", 5500.0, 1000.0, 20000.0, 0, \

@@ -15,8 +15,13 @@ if(NOT r_err STREQUAL "")
   message(SEND_ERROR "run: unexpected stderr:\n${r_err}")
 endif()
 
-# Numbers are right-aligned: each ends in the same column.
-string(REGEX MATCHALL "[^\n]+" lines "${r_out}")
+# The phases follow the summary, after a blank line, as a table.
+hev_matches("run" "${r_out}" "\n\nphase +cycle +km +g/km +l/100km +dE Wh +ICE on s\nlow +1 +3\\.09[0-9] ")
+hev_contains("run" "${r_out}" "\nmedium " "\nhigh " "\nextra_high ")
+# Numbers of the summary are right-aligned: each ends in the same column.
+string(FIND "${r_out}" "\n\n" table_at)
+string(SUBSTRING "${r_out}" 0 ${table_at} summary_text)
+string(REGEX MATCHALL "[^\n]+" lines "${summary_text}")
 set(col "")
 foreach(line IN LISTS lines)
   string(REGEX MATCH "^[^ ]+( [^ ]+)*  +[-+]?[0-9][-+0-9.e]*" upto "${line}")

@@ -1,0 +1,191 @@
+/* Whole runs over a cycle (lib/sim/run.h).
+ * SPDX-License-Identifier: BSD-3-Clause */
+#include "sim/run.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "procedure/root.h"
+
+int32_t hev__run_phases_per_drive(const struct hev_cycle *c) { return c->n_phases > 0 ? c->n_phases : 1; }
+
+static int check_input(struct hev_vehicle *v, const char *name, double x, double lo, int lo_open, double hi) {
+  if (isfinite(x) && (lo_open ? x > lo : x >= lo) && x <= hi) return HEV_OK;
+  return hev__fail(&v->err, HEV_ERR_ARG, "step %d: %s must be %s %g and <= %g, got %g", (int)v->tot.steps + 1, name,
+                   lo_open ? ">" : ">=", lo, hi, x);
+}
+
+int hev__run_step(struct hev_vehicle *v, double dt, double speed, double accel, double slope) {
+  int st;
+  if ((st = check_input(v, "dt_s", dt, 0.0, 1, HEV__STEP_MAX_DT_S)) ||
+      (st = check_input(v, "speed_mps", speed, 0.0, 0, HEV__STEP_MAX_SPEED_MPS)) ||
+      (st = check_input(v, "accel_mps2", accel, -HEV__STEP_MAX_ACCEL_MPS2, 0, HEV__STEP_MAX_ACCEL_MPS2)) ||
+      (st = check_input(v, "slope_percent", slope, -HEV__STEP_MAX_SLOPE_PERCENT, 0, HEV__STEP_MAX_SLOPE_PERCENT)))
+    return st;
+  return hev__vehicle_step(v, dt, speed, accel, slope);
+}
+
+void hev__run_copy_state(const struct hev_vehicle *v, hev_state *out) {
+  uint32_t size = out->struct_size;
+  memcpy(out, &v->state, size < sizeof v->state ? size : sizeof v->state);
+  out->struct_size = size;
+}
+
+/* The phase boundaries of one drive: named phases, or the whole cycle. */
+static int32_t phase_bounds(const struct hev_cycle *c, int32_t first[], int32_t last[], const char *name[]) {
+  if (c->n_phases <= 0) {
+    first[0] = 0, last[0] = c->n - 1, name[0] = c->name;
+    return 1;
+  }
+  for (int32_t p = 0; p < c->n_phases; p++)
+    first[p] = c->phases[p].first, last[p] = c->phases[p].last, name[p] = c->phases[p].name;
+  return c->n_phases;
+}
+
+/* At sample s of drive `drive_index` (counted from the reset): a phase that
+ * starts there marks the totals, one that ends there is written, as the
+ * difference, to phases[slot0 + its index]. */
+static void phase_marks(const struct hev_vehicle *v, const struct hev_cycle *c, const hev__run_io *io,
+                        int32_t drive_index, int64_t slot0, int32_t s, hev__totals marks[]) {
+  int32_t first[HEV__CYCLE_MAX_PHASES], last[HEV__CYCLE_MAX_PHASES];
+  const char *name[HEV__CYCLE_MAX_PHASES];
+  int32_t n = phase_bounds(c, first, last, name);
+  for (int32_t p = 0; p < n; p++) {
+    if (s == last[p]) {
+      size_t at = (size_t)(slot0 + p);
+      hev_phase_result *out = (hev_phase_result *)((char *)io->phases + at * io->phase_stride);
+      out->struct_size = io->phase_stride;
+      hev__vehicle_phase(v, &marks[p], &v->tot, out);
+      out->cycle_index = drive_index;
+      out->phase_index = c->n_phases > 0 ? p : 0;
+      out->name = name[p];
+    }
+    if (s == first[p]) marks[p] = v->tot;
+  }
+}
+
+/* `repeats` drives from the vehicle's state, the first of them drive
+ * first_drive since the reset; their phases go to phases[first_phase] on. */
+static int drive(struct hev_vehicle *v, const struct hev_cycle *c, const hev__run_io *io, int32_t first_drive,
+                 int32_t repeats, int64_t first_phase) {
+  static const hev__run_io none = {0, 0, 0, 0, 0, 0, 0};
+  if (!io) io = &none;
+  int st = HEV_OK;
+  int32_t steps = c->n - 1;
+  hev__totals marks[HEV__CYCLE_MAX_PHASES];
+  for (int32_t r = 0; r < repeats; r++) { /* back to back: the state carries over */
+    int64_t slot0 = first_phase + (int64_t)r * hev__run_phases_per_drive(c);
+    if (io->phases) phase_marks(v, c, io, first_drive + r, slot0, 0, marks);
+    for (int32_t k = 0; k < steps; k++) {
+      double dt, speed, accel, slope;
+      size_t at = (size_t)(first_drive + r) * (size_t)steps + (size_t)k;
+      hev__cycle_step(c, k, &dt, &speed, &accel, &slope);
+      if ((st = hev__run_step(v, dt, speed, accel, slope))) {
+        hev__err_prefix(&v->err, c->name);
+        return st;
+      }
+      if (io->trace) {
+        hev_state *slot = (hev_state *)((char *)io->trace + at * io->trace_stride);
+        slot->struct_size = io->trace_stride;
+        hev__run_copy_state(v, slot);
+      }
+      if (io->phases) phase_marks(v, c, io, first_drive + r, slot0, k + 1, marks);
+      if (io->sink && io->sink(io->user, &v->state) != 0)
+        return hev__fail(&v->err, HEV_ERR_ABORTED, "%s: the trace callback stopped the run at step %ld", c->name,
+                         (long)at + 1);
+    }
+  }
+  return HEV_OK;
+}
+
+int hev__run_cycle(struct hev_vehicle *v, const struct hev_cycle *c, const hev__run_io *io) {
+  hev__vehicle_reset(v, c->time_s[0]);
+  v->drives = 0;
+  int st = drive(v, c, io, 0, v->repeats, 0);
+  v->drives = v->repeats;
+  return st;
+}
+
+int hev__run_cycle_again(struct hev_vehicle *v, const struct hev_cycle *c, const hev__run_io *io,
+                         int32_t first_phase) {
+  int st = drive(v, c, io, v->drives, 1, first_phase);
+  v->drives++;
+  return st;
+}
+
+/* The charge balance of a run at equivalence factor s: g(s) = SoC_end - SoC_start. */
+typedef struct cs_search {
+  struct hev_vehicle *v;
+  const struct hev_cycle *cycle;
+  double best_s, best_g; /* the most balanced run so far */
+  double neg_s, neg_g;   /* the run closest to balance with g < 0 (neg_g = -INFINITY: none) */
+  double pos_s, pos_g;   /* with g > 0 (pos_g = INFINITY: none) */
+  double min_s, min_g, max_s, max_g; /* the lowest and highest s tried */
+} cs_search;
+
+static int cs_balance(void *user, double s, double *g) {
+  cs_search *c = user;
+  c->v->s_const = s;
+  c->v->cs_runs++;
+  int st = hev__run_cycle(c->v, c->cycle, NULL);
+  *g = c->v->state.soc - c->v->soc0;
+  if (st) return st;
+  if (fabs(*g) < fabs(c->best_g)) c->best_g = *g, c->best_s = s;
+  if (*g < 0.0 && *g > c->neg_g) c->neg_g = *g, c->neg_s = s;
+  if (*g > 0.0 && *g < c->pos_g) c->pos_g = *g, c->pos_s = s;
+  if (s < c->min_s) c->min_s = s, c->min_g = *g;
+  if (s > c->max_s) c->max_s = s, c->max_g = *g;
+  return 0;
+}
+
+/* The search's resolution in s, relative: two runs closer than this are
+ * one s as far as the search is concerned. */
+#define CS_S_RESOLUTION 1e-4
+
+/* A bracket around the vehicle's s, widened while it has no sign change
+ * (down to ecms.s_min, up to ecms.s_max), then Illinois regula falsi. No
+ * balancing s is reported with its reason (enum hev_cs_status), not
+ * hidden. */
+int hev__run_charge_sustain(struct hev_vehicle *v, const struct hev_cycle *cycle, double tol) {
+  /* The candidate grid makes SoC_end(s) a staircase: keep the most balanced
+   * run seen, which may be closer than the last secant step. */
+  cs_search c = {v, cycle, v->s_const, INFINITY, 0.0, -INFINITY, 0.0, INFINITY, INFINITY, 0.0, -INFINITY, 0.0};
+  const hev__ecms *e = &v->pt.ecms;
+  double s0 = v->s_const, lo = fmax(e->s_min, s0 / 1.5), hi = fmin(e->s_max, s0 * 1.5);
+  double g_lo, g_hi;
+  int st;
+  if ((st = cs_balance(&c, lo, &g_lo)) || (st = cs_balance(&c, hi, &g_hi))) return st;
+  /* halved or doubled until the clamp: log2(s_max / s_min) + 1 steps at
+   * most (the key ranges allow 1e6, 21 steps) */
+  for (int widen = 0; widen < 64 && (g_lo < 0.0) == (g_hi < 0.0) && fabs(g_lo) > tol && fabs(g_hi) > tol; widen++) {
+    if (g_lo > 0.0) { /* even the low end charges: lower it */
+      if (lo <= e->s_min) break;
+      hi = lo, g_hi = g_lo;
+      lo = fmax(e->s_min, lo / 2.0);
+      if ((st = cs_balance(&c, lo, &g_lo))) return st;
+    } else {
+      if (hi >= e->s_max) break;
+      lo = hi, g_lo = g_hi;
+      hi = fmin(e->s_max, hi * 2.0);
+      if ((st = cs_balance(&c, hi, &g_hi))) return st;
+    }
+  }
+  int converged = 1;
+  if ((g_lo < 0.0) != (g_hi < 0.0) || fabs(g_lo) <= tol || fabs(g_hi) <= tol) {
+    hev__root_result r; /* the bracket's ends are known: not run again */
+    if ((st = hev__root_illinois_from(cs_balance, &c, lo, g_lo, hi, g_hi, tol, CS_S_RESOLUTION * hi, 20, &r))) return st;
+    converged = r.converged;
+  }
+  v->s_const = c.best_s;
+  v->cs_balanced = fabs(c.best_g) <= tol;
+  v->cs_status = v->cs_balanced          ? HEV_CS_BALANCED
+                 : !isfinite(c.neg_g)    ? HEV_CS_ALWAYS_CHARGES
+                 : !isfinite(c.pos_g)    ? HEV_CS_ALWAYS_DISCHARGES
+                 : converged             ? HEV_CS_JUMP
+                                         : HEV_CS_UNCONVERGED;
+  v->cs_s_lo = isfinite(c.neg_g) ? c.neg_s : c.min_s;
+  v->cs_g_lo = isfinite(c.neg_g) ? c.neg_g : c.min_g;
+  v->cs_s_hi = isfinite(c.pos_g) ? c.pos_s : c.max_s;
+  v->cs_g_hi = isfinite(c.pos_g) ? c.pos_g : c.max_g;
+  return HEV_OK;
+}

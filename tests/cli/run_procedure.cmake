@@ -1,0 +1,31 @@
+# hevsim run --procedure: the headline text, the JSON object, the options it
+# excludes and a name it does not know.
+include(${CMAKE_CURRENT_LIST_DIR}/helpers/cli_common.cmake)
+
+hev_exec(t 0 run --procedure ftp75 --preset conventional-hatchback)
+hev_matches("--procedure ftp75" "${t_out}" "procedure +ftp75\n")
+hev_matches("--procedure ftp75" "${t_out}" "CO2 +[0-9.]+ g/mi\n")
+hev_matches("--procedure ftp75" "${t_out}" "fuel economy +[0-9.]+ mpg \\(US\\)\n")
+hev_contains("--procedure ftp75" "${t_out}" "\nbag1 " "\nbag2 " "\nbag3 ")
+
+hev_exec(j 0 run --procedure ftp75 --preset conventional-hatchback --json)
+string(JSON proc GET "${j_out}" procedure)
+if(NOT proc STREQUAL "ftp75")
+  message(SEND_ERROR "--procedure ftp75 --json: procedure '${proc}'")
+endif()
+hev_json_number(co2 "${j_out}" co2_g_per_km)
+hev_json_number(mi "${j_out}" co2_g_per_mi)
+if(co2 LESS 50 OR mi LESS co2)
+  message(SEND_ERROR "--procedure ftp75 --json: co2_g_per_km ${co2}, co2_g_per_mi ${mi}")
+endif()
+string(JSON n_ph LENGTH "${j_out}" phases)
+if(NOT n_ph EQUAL 3)
+  message(SEND_ERROR "--procedure ftp75 --json: ${n_ph} phases, expected 3")
+endif()
+
+hev_exec(x 2 run --procedure wltp --cs)
+hev_matches("--procedure --cs" "${x_err}" "--procedure sets the runs itself")
+hev_exec(u 2 run --procedure nedc)
+hev_matches("--procedure nedc" "${u_err}" "--procedure needs wltp, phev-wltp, ftp75, hwfet or us06, got 'nedc'")
+hev_exec(c 3 run --procedure phev-wltp --preset conventional-hatchback)
+hev_matches("phev-wltp without a battery" "${c_err}" "phev-wltp: the vehicle has no traction battery to deplete")
