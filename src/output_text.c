@@ -80,6 +80,7 @@ void write_procedure_text(FILE *out, const hev_procedure_result *r, const hev_ph
     line(out, "electric range", r->cd_electric_range_km, 2, "km (to the CS level)");
     line(out, "utility factor", r->uf_sum, 4, "");
     line(out, "CO2 CD", r->co2_cd_g_per_km, 2, "g/km");
+    line(out, "CO2 CS", r->co2_cs_g_per_km, 2, "g/km (as weighted)");
     line(out, "EC weighted", r->ec_weighted_Wh_per_km, 1, "Wh/km (battery)");
     if (!r->cd_break_off_reached) line_text(out, "break-off", "not reached within max_cd_cycles");
   }

@@ -130,6 +130,7 @@ static const summary_field procedure[] = {
     PR_DBL(cd_electric_range_km, "km"),
     PR_DBL(uf_sum, ""),
     PR_DBL(co2_cd_g_per_km, "g/km"),
+    PR_DBL(co2_cs_g_per_km, "g/km"),
     PR_DBL(co2_weighted_g_per_km, "g/km"),
     PR_DBL(fuel_weighted_l_per_100km, "l/100km"),
     PR_DBL(ec_cd_Wh_per_km, "Wh/km"),

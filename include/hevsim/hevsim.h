@@ -578,7 +578,8 @@ enum hev_procedure {
   HEV_PROCEDURE_WLTP = 0,      /**< WLTP type 1 test, charge-sustaining: cold-start WLTC, RCB correction */
   HEV_PROCEDURE_PHEV_WLTP = 1, /**< plug-in WLTP: charge-depleting test to the break-off criterion, the
                                     charge-sustaining test, utility-factor weighting */
-  HEV_PROCEDURE_FTP75 = 2,     /**< EPA FTP-75: cold-start bag 1, bags 2 and 3, 0.43 / 0.57 weighting */
+  HEV_PROCEDURE_FTP75 = 2,     /**< EPA FTP, cold start, 0.43 / 0.57 weighting: FTP-75's three bags, a hybrid's
+                                    four (the UDDS twice, SAE J1711) */
   HEV_PROCEDURE_HWFET = 3,     /**< EPA highway fuel economy test, warmed-up ICE */
   HEV_PROCEDURE_US06 = 4       /**< EPA US06, warmed-up ICE */
 };
@@ -601,7 +602,8 @@ HEV_API int hev_procedure_from_name(const char *name, int32_t *procedure);
 typedef struct hev_procedure_options {
   uint32_t struct_size;
   int32_t procedure;         /**< enum hev_procedure */
-  const hev_cycle *cycle;    /**< NULL: the procedure's (wltc3b; ftp75; hwfet; us06) */
+  const hev_cycle *cycle;    /**< NULL: the procedure's (wltc3b; ftp75, a hybrid's udds driven twice; hwfet;
+                                  us06) */
   double rcb_efficiency;     /**< eta of the Willans correction; <= 0: 0.67 (docs/procedures.md) */
   double rcb_soc_step;       /**< initial SoCs of the regression: the vehicle's +- 1 and 2 steps; <= 0: 0.05 */
   double cs_tolerance;       /**< |delta SoC| of the balanced run; <= 0: 0.0005 */
@@ -654,6 +656,7 @@ typedef struct hev_procedure_result {
   double fuel_weighted_l_per_100km;
   double ec_cd_Wh_per_km;        /**< UF-weighted mean battery energy per km over the depleting phases */
   double ec_weighted_Wh_per_km;  /**< sum UF_j EC_j (battery energy: no charger losses) */
+  double co2_cs_g_per_km;        /**< CO2_CS of the weighting: the charge-sustaining test's wltp headline */
 } hev_procedure_result;
 
 /** Run a test procedure on vehicle and fill result (docs/procedures.md).

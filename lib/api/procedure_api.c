@@ -67,13 +67,14 @@ int hev_procedure_run(hev_vehicle *v, const hev_procedure_options *options, hev_
   struct hev_cycle *own = NULL;
   const struct hev_cycle *cycle = options->cycle;
   if (!cycle) {
-    if ((st = hev__cycle_builtin_load(&v->alloc, &v->err, hev__procedure_cycle(options->procedure), &own))) return st;
+    if ((st = hev__cycle_builtin_load(&v->alloc, &v->err, hev__procedure_cycle(options->procedure, v->pt.hybrid), &own))) return st;
     cycle = own;
   }
-  if (options->procedure == HEV_PROCEDURE_FTP75 && cycle->n_phases != 3) {
+  if (options->procedure == HEV_PROCEDURE_FTP75 && cycle->n_phases != 3 && cycle->n_phases != 2) {
     hev__cycle_free(own);
     return hev__fail(&v->err, HEV_ERR_INCONSISTENT,
-                     "ftp75: the cycle must have three phases (bags 1, 2, 3) for the 0.43 / 0.57 weighting; %s has %d",
+                     "ftp75: the cycle must have three phases (the FTP-75's bags 1, 2, 3) or two (the UDDS's, driven "
+                     "twice for the 4-bag test) for the 0.43 / 0.57 weighting; %s has %d",
                      cycle->name, (int)cycle->n_phases);
   }
   hev_procedure_result r;

@@ -82,7 +82,7 @@ int hev__check_struct_size(uint32_t struct_size, size_t minimum);
 #define HEV__MAX_REPEAT 1000
 #define HEV__PHASE_RESULT_V0_SIZE (offsetof(hev_phase_result, wheel_energy_pos_kWh) + sizeof(double))
 #define HEV__PROCEDURE_OPTIONS_V0_SIZE (offsetof(hev_procedure_options, phase_capacity) + sizeof(int64_t))
-#define HEV__PROCEDURE_RESULT_V0_SIZE (offsetof(hev_procedure_result, ec_weighted_Wh_per_km) + sizeof(double))
+#define HEV__PROCEDURE_RESULT_V0_SIZE (offsetof(hev_procedure_result, co2_cs_g_per_km) + sizeof(double))
 #define HEV__SUMMARY_V0_SIZE (offsetof(hev_summary, soc_end) + sizeof(double))
 
 #endif /* HEV_CORE_CORE_H */

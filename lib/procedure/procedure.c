@@ -22,6 +22,8 @@
 
 static const char *const k_names[] = {"wltp", "phev-wltp", "ftp75", "hwfet", "us06"};
 static const char *const k_cycles[] = {"wltc3b", "wltc3b", "ftp75", "hwfet", "us06"};
+/* a hybrid's FTP: the UDDS twice, four bags (40 CFR 600.115(c), SAE J1711) */
+#define HYBRID_FTP_CYCLE "udds"
 #define N_PROCEDURES ((int32_t)(sizeof k_names / sizeof k_names[0]))
 
 const char *hev__procedure_name(int32_t p) { return p >= 0 && p < N_PROCEDURES ? k_names[p] : NULL; }
@@ -32,7 +34,14 @@ int32_t hev__procedure_find(const char *name) {
   return -1;
 }
 
-const char *hev__procedure_cycle(int32_t p) { return p >= 0 && p < N_PROCEDURES ? k_cycles[p] : NULL; }
+const char *hev__procedure_cycle(int32_t p, int hybrid) {
+  if (p == HEV_PROCEDURE_FTP75 && hybrid) return HYBRID_FTP_CYCLE;
+  return p >= 0 && p < N_PROCEDURES ? k_cycles[p] : NULL;
+}
+
+int32_t hev__procedure_drives(int32_t p, const struct hev_cycle *c) {
+  return p == HEV_PROCEDURE_FTP75 && c->n_phases == 2 ? 2 : 1;
+}
 
 /* One run and its phases. */
 typedef struct run_out {
@@ -45,13 +54,15 @@ typedef struct ctx {
   hev_vehicle *v;
   const hev_cycle *cycle;
   int32_t procedure;
+  int32_t drives; /* of the cycle per test: 2 for the 4-bag FTP */
   double eta, soc_step, cs_tol;
 } ctx;
 
-static hev_run_options base_options(int32_t ice_start, double initial_soc) {
+static hev_run_options base_options(const ctx *c, int32_t ice_start, double initial_soc) {
   hev_run_options o = HEV_RUN_OPTIONS_INIT;
   o.ice_start = ice_start;
   o.initial_soc = initial_soc;
+  o.repeat = c->drives;
   return o;
 }
 
@@ -64,10 +75,10 @@ static int run(const ctx *c, hev_run_options *o, run_out *r) {
   int st = hev_run(c->v, c->cycle, o, &r->s, NULL, NULL);
   if (st) return st;
   r->co2_g_per_km = r->s.co2_g_per_km;
-  if (c->procedure == HEV_PROCEDURE_FTP75) {
-    double m[3], d[3];
-    for (int i = 0; i < 3; i++) m[i] = r->ph[i].co2_g, d[i] = r->ph[i].distance_km;
-    r->co2_g_per_km = hev__ftp75_weighted(m, d);
+  if (c->procedure == HEV_PROCEDURE_FTP75) { /* three bags of FTP-75, or four of the UDDS driven twice */
+    double m[4], d[4];
+    for (int i = 0; i < 4 && i < r->s.n_phases; i++) m[i] = r->ph[i].co2_g, d[i] = r->ph[i].distance_km;
+    r->co2_g_per_km = r->s.n_phases == 4 ? hev__ftp_4bag_weighted(m, d) : hev__ftp75_weighted(m, d);
   }
   return HEV_OK;
 }
@@ -99,7 +110,7 @@ static int regression(const ctx *c, const run_out *test, hev_procedure_result *r
       continue;
     }
     if (soc < b->soc_min || soc > b->soc_max) continue; /* not a test the battery allows */
-    hev_run_options o = base_options(test->s.ice_start, soc);
+    hev_run_options o = base_options(c, test->s.ice_start, soc);
     run_out r;
     int st = run(c, &o, &r);
     if (st) return st;
@@ -123,7 +134,7 @@ static int charge_sustaining(const ctx *c, double initial_soc, const hev_procedu
                              hev_procedure_result *res, double *headline) {
   hev_vehicle *v = c->v;
   int32_t start = ice_start_of(c->procedure);
-  hev_run_options o = base_options(start, initial_soc);
+  hev_run_options o = base_options(c, start, initial_soc);
   run_out test;
   int st = run(c, &o, &test);
   if (st) return st;
@@ -149,7 +160,7 @@ static int charge_sustaining(const ctx *c, double initial_soc, const hev_procedu
     return HEV_OK;
   }
   if ((st = regression(c, &test, res))) return st;
-  hev_run_options ob = base_options(start, initial_soc);
+  hev_run_options ob = base_options(c, start, initial_soc);
   ob.charge_sustaining = 1;
   ob.cs_tolerance = c->cs_tol;
   run_out bal;
@@ -193,7 +204,7 @@ static int plug_in(const ctx *c, const hev_procedure_options *po, int32_t max_cy
   int st = HEV_OK;
   int32_t n_cycles = max_cycles < FIRST_CD_CYCLES ? max_cycles : FIRST_CD_CYCLES, confirmation = 0;
   for (;;) { /* doubling the cycles driven until one breaks off: at most twice the cycles needed */
-    hev_run_options o = base_options(HEV_ICE_START_COLD, -1.0);
+    hev_run_options o = base_options(c, HEV_ICE_START_COLD, -1.0);
     o.charge_depleting = 1;
     o.repeat = n_cycles;
     ph[0].struct_size = sizeof ph[0];
@@ -233,6 +244,7 @@ static int plug_in(const ctx *c, const hev_procedure_options *po, int32_t max_cy
   double co2_cs;
   if ((st = charge_sustaining(c, v->pt.ecms.soc_target, &no_phases, res, &co2_cs))) goto done;
   res->n_phases = n_cd_phases;
+  res->co2_cs_g_per_km = co2_cs;
   res->co2_weighted_g_per_km = hev__uf_weighted(uf, x, k, co2_cs);
   /* l/100 km is linear in CO2 at the fuel's density: weighting either gives the same */
   res->fuel_weighted_l_per_100km = hev__fuel_l_per_100km(v->fuel, res->co2_weighted_g_per_km, v->fuel_density_kg_per_l);
@@ -244,7 +256,8 @@ done:
 
 int hev__procedure_run(hev_vehicle *v, const hev_cycle *cycle, const hev_procedure_options *o,
                        hev_procedure_result *res) {
-  ctx c = {v, cycle, o->procedure, o->rcb_efficiency > 0.0 ? o->rcb_efficiency : DEFAULT_RCB_EFFICIENCY,
+  ctx c = {v, cycle, o->procedure, hev__procedure_drives(o->procedure, cycle),
+           o->rcb_efficiency > 0.0 ? o->rcb_efficiency : DEFAULT_RCB_EFFICIENCY,
            o->rcb_soc_step > 0.0 ? o->rcb_soc_step : DEFAULT_RCB_SOC_STEP,
            o->cs_tolerance > 0.0 ? o->cs_tolerance : DEFAULT_CS_TOLERANCE};
   int st;

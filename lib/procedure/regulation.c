@@ -46,6 +46,12 @@ double hev__ftp75_weighted(const double m[3], const double d[3]) {
   return HEV__FTP_COLD_WEIGHT * (m[0] + m[1]) / dc + HEV__FTP_HOT_WEIGHT * (m[2] + m[1]) / dh;
 }
 
+double hev__ftp_4bag_weighted(const double m[4], const double d[4]) {
+  double dc = d[0] + d[1], dh = d[2] + d[3];
+  if (!(dc > 0.0) || !(dh > 0.0)) return 0.0;
+  return HEV__FTP_COLD_WEIGHT * (m[0] + m[1]) / dc + HEV__FTP_HOT_WEIGHT * (m[2] + m[3]) / dh;
+}
+
 double hev__round_significant(double x, int digits) {
   if (x == 0.0 || !isfinite(x)) return x;
   double e = floor(log10(fabs(x))) + 1.0 - digits, scale = pow(10.0, e);

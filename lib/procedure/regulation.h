@@ -30,6 +30,10 @@ double hev__uf_weighted(const double *uf, const double *x_cd, int32_t n, double 
 #define HEV__FTP_COLD_WEIGHT 0.43
 #define HEV__FTP_HOT_WEIGHT 0.57
 double hev__ftp75_weighted(const double m[3], const double d[3]);
+/* The 4-bag FTP of a hybrid (40 CFR 600.115(c), SAE J1711): the UDDS cold
+ * (bags 1, 2) and hot (bags 3, 4), 0.43 (m1 + m2) / (d1 + d2) +
+ * 0.57 (m3 + m4) / (d3 + d4); 0 when a distance sum is not > 0. */
+double hev__ftp_4bag_weighted(const double m[4], const double d[4]);
 
 /* RCB regression (GTR 15 Annex 8 Appendix 2): the slope
  * K = (n sum E M - sum E sum M) / (n sum E^2 - (sum E)^2) of M (g/km)

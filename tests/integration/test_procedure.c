@@ -217,24 +217,43 @@ static void wltp_headline(void **state) {
   drop(&f);
 }
 
-/* FTP-75: the headline is the 0.43 / 0.57 weighting of the bags it reports
- * (the balanced run's for a hybrid, the only run's for a conventional car). */
+/* FTP: the headline is the 0.43 / 0.57 weighting of the bags it reports:
+ * a conventional car's three FTP-75 bags (bag 2 counts in both halves), a
+ * hybrid's four bags of the UDDS driven twice (40 CFR 600.115(c)), from its
+ * balanced run. */
 static void ftp75_weighting(void **state) {
   (void)state;
-  const char *presets[] = {"conventional-hatchback", "powersplit-full-hatchback"};
-  for (int i = 0; i < 2; i++) {
-    fixture f;
-    make(&f, presets[i]);
-    hev_phase_result ph[3];
-    hev_procedure_result r = run_procedure(&f, HEV_PROCEDURE_FTP75, ph, 3);
-    assert_int_equal(r.n_phases, 3);
-    assert_string_equal(ph[0].name, "bag1");
-    double cold = (ph[0].co2_g + ph[1].co2_g) / (ph[0].distance_km + ph[1].distance_km);
-    double hot = (ph[2].co2_g + ph[1].co2_g) / (ph[2].distance_km + ph[1].distance_km);
-    assert_rel(r.co2_g_per_km, 0.43 * cold + 0.57 * hot, 1e-12);
-    assert_double_near(r.rcb_threshold_percent, 1.0, 0.0);
-    drop(&f);
+  fixture f;
+  make(&f, "conventional-hatchback");
+  hev_phase_result ph[4];
+  hev_procedure_result r = run_procedure(&f, HEV_PROCEDURE_FTP75, ph, 4);
+  assert_int_equal(r.n_phases, 3);
+  assert_string_equal(ph[0].name, "bag1");
+  assert_string_equal(ph[2].name, "bag3");
+  double cold = (ph[0].co2_g + ph[1].co2_g) / (ph[0].distance_km + ph[1].distance_km);
+  double hot = (ph[2].co2_g + ph[1].co2_g) / (ph[2].distance_km + ph[1].distance_km);
+  assert_rel(r.co2_g_per_km, 0.43 * cold + 0.57 * hot, 1e-12);
+  assert_double_near(r.rcb_threshold_percent, 1.0, 0.0);
+  drop(&f);
+
+  make(&f, "powersplit-full-hatchback");
+  r = run_procedure(&f, HEV_PROCEDURE_FTP75, ph, 4);
+  assert_int_equal(r.n_phases, 4);
+  const char *names[4] = {"bag1", "bag2", "bag1", "bag2"};
+  for (int k = 0; k < 4; k++) {
+    assert_string_equal(ph[k].name, names[k]);
+    assert_int_equal(ph[k].cycle_index, k / 2);
   }
+  cold = (ph[0].co2_g + ph[1].co2_g) / (ph[0].distance_km + ph[1].distance_km);
+  hot = (ph[2].co2_g + ph[3].co2_g) / (ph[2].distance_km + ph[3].distance_km);
+  assert_rel(r.co2_g_per_km, 0.43 * cold + 0.57 * hot, 1e-12);
+  assert_double_near(r.co2_g_per_km, r.co2_balanced_g_per_km, 0.0);
+  /* balanced over the four bags together */
+  double e = 0.0;
+  for (int k = 0; k < 4; k++) e += ph[k].delta_e_reess_Wh;
+  assert_true(fabs(r.balanced_delta_soc) <= 0.0005);
+  assert_true(fabs(e) < 0.01 * r.cs_fuel_energy_MJ / 0.0036);
+  drop(&f);
 }
 
 /* phev-wltp: the weighting recomputed from the reported phases with the UF
@@ -275,6 +294,7 @@ static void phev_weighting(void **state) {
   double cs = !r.rcb_applies ? r.cs_co2_g_per_km
               : r.rcb_regression_status == HEV_RCB_REGRESSION_OK ? r.co2_rcb_regression_g_per_km
                                                                  : r.co2_rcb_willans_g_per_km;
+  assert_double_near(r.co2_cs_g_per_km, cs, 0.0);
   assert_rel(r.co2_weighted_g_per_km, co2_w + (1.0 - uf_sum) * cs, 1e-9);
   assert_double_near(r.co2_g_per_km, r.co2_weighted_g_per_km, 0.0);
   assert_rel(r.co2_cd_g_per_km, co2_w / uf_sum, 1e-9);
@@ -328,7 +348,7 @@ static void procedure_refused(void **state) {
   po.procedure = HEV_PROCEDURE_FTP75;
   po.cycle = h;
   assert_int_equal(hev_procedure_run(f.v, &po, &r), HEV_ERR_INCONSISTENT);
-  CONTAINS(hev_vehicle_error(f.v), "ftp75: the cycle must have three phases (bags 1, 2, 3)");
+  CONTAINS(hev_vehicle_error(f.v), "ftp75: the cycle must have three phases (the FTP-75's bags 1, 2, 3) or two");
   CONTAINS(hev_vehicle_error(f.v), "hwfet has 0");
   hev_cycle_destroy(h);
   /* names */

@@ -65,6 +65,12 @@ static void test_ftp75_weighting(void **state) {
   assert_double_near(hev__ftp75_weighted(m2, d2), 50.0, 1e-12);
   const double zero[3] = {0.0, 0.0, 0.0};
   assert_double_near(hev__ftp75_weighted(m, zero), 0.0, 0.0);
+  /* four bags: cold (300 + 400) / 11.99, hot (250 + 380) / (5.78 + 6.21):
+   * (0.43 * 700 + 0.57 * 630) / 11.99 = (301 + 359.1) / 11.99 = 55.054212 */
+  const double m4[4] = {300.0, 400.0, 250.0, 380.0}, d4[4] = {5.78, 6.21, 5.78, 6.21};
+  assert_double_near(hev__ftp_4bag_weighted(m4, d4), 660.1 / 11.99, 1e-12);
+  const double z4[4] = {0.0, 0.0, 0.0, 0.0};
+  assert_double_near(hev__ftp_4bag_weighted(m4, z4), 0.0, 0.0);
 }
 
 /* E = -300, 50, 250 Wh, M = 120, 108, 101 g/km: sum E = 0, sum M = 329,
