@@ -28,7 +28,7 @@ SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:ha
 # One step after the other; each step is parallel inside (-j $(JOBS)).
 .NOTPARALLEL:
 MAKEFLAGS += --no-print-directory
-.PHONY: run test clean deps test-werror test-sanitize test-valgrind
+.PHONY: run test clean deps test-werror test-sanitize test-valgrind validation
 
 # HEVSIM_WERROR is set explicitly: `make test` turns it on in the same build
 # directory, and a warning must not stop `make run`.
@@ -36,6 +36,13 @@ run: deps
 	$(CMAKE) -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DHEVSIM_WERROR=OFF
 	$(CMAKE) --build $(BUILD_DIR) -j $(JOBS) --target hevsim_cli
 	$(BUILD_DIR)/hevsim run --preset conventional --cycle wltc3b
+
+# Regenerate the table of docs/validation.md from the validation vehicles'
+# runs (tests/regression/test_validation.c checks it in `make test`).
+validation: deps
+	$(CMAKE) -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DHEVSIM_WERROR=OFF
+	$(CMAKE) --build $(BUILD_DIR) -j $(JOBS) --target test_validation
+	HEVSIM_TEST_DATA=$(CURDIR)/tests/data HEVSIM_VALIDATION_WRITE=1 $(BUILD_DIR)/tests/test_validation
 
 test: deps test-werror test-sanitize test-valgrind
 	@echo "make test: all passed (-Werror build, ASan+UBSan, valgrind)"
