@@ -395,7 +395,7 @@ typedef struct hev_state {
   double em_power_mech_W[HEV_EM_COUNT];
   double em_power_el_W[HEV_EM_COUNT]; /**< eq. 1, > 0 drawn from the bus */
   /* since 0.3.0 */
-  double ice_temperature_C; /**< lumped ICE temperature (hybrids; 0 for a conventional vehicle) */
+  double ice_temperature_C; /**< lumped ICE temperature (docs/model/control.md; every vehicle since 0.4.0) */
   double equivalence_factor;/**< s(SoC) of eqs. 11-12 used in the step (hybrids) */
   double fc_eq_g_per_s;     /**< FC_eq of eq. 9 of the chosen candidate (hybrids) */
   int32_t supervisor_state; /**< enum hev_supervisor_state (fig. 6); HEV_SUPERVISOR_ICE for a conventional vehicle */
@@ -532,7 +532,7 @@ typedef struct hev_summary {
   /* since 0.4.0 */
   int32_t n_phases;             /**< phase results of the run (written to hev_run_options.phases if given) */
   int32_t ice_start;            /**< enum hev_ice_start of the run */
-  double ice_start_temperature_C; /**< the ICE temperature it started from (hybrids; 0 for a conventional vehicle) */
+  double ice_start_temperature_C; /**< the ICE temperature it started from */
 } hev_summary;
 
 /** Per-step trace callback: return 0 to go on, non-zero to stop the run

@@ -51,6 +51,21 @@ void hev__ice_state_advance(hev__ice_state *ice, int32_t on, double dt_s, double
 
 static double finite_or(double x, double fallback) { return isfinite(x) ? x : fallback; }
 
+/* eta(T) of the cold-start model, in (0, 1]. */
+static double cold_efficiency(const hev__ice_thermal *t, double T) {
+  double eta = 1.0 - exp(-(T - t->eff_offset_C) / t->eff_lag_K);
+  double lo = t->eff_min > 0.0 && t->eff_min <= 1.0 ? t->eff_min : 1.0;
+  return eta > lo ? (eta < 1.0 ? eta : 1.0) : lo;
+}
+
+double hev__ice_cold_fuel_factor(const hev__ice_thermal *t, double temperature_C) {
+  double thermostat = finite_or(t->thermostat_C, HEV__ICE_THERMAL_THERMOSTAT_C);
+  if (!(t->eff_lag_K > 0.0) || !isfinite(t->eff_lag_K) || !isfinite(t->eff_offset_C)) return 1.0;
+  double T = isnan(temperature_C) ? finite_or(t->ambient_C, HEV__ICE_THERMAL_AMBIENT_C) : temperature_C;
+  if (T >= thermostat) return 1.0; /* the warm map */
+  return cold_efficiency(t, thermostat) / cold_efficiency(t, T);
+}
+
 double hev__ice_thermal_step(const hev__ice_thermal *t, double temperature_C, double fuel_power_W,
                              double brake_power_W, double dt_s) {
   double ambient = finite_or(t->ambient_C, HEV__ICE_THERMAL_AMBIENT_C);

@@ -143,6 +143,11 @@ typedef struct hev__ice_thermal {
   double conductance_W_per_K;    /* to ambient */
   double thermostat_C;           /* temperature the coolant is held at once warm */
   double ambient_C;
+  /* Cold-start efficiency (docs/model/control.md section 5): the ICE's
+   * efficiency is its map's times eta(T) / eta(thermostat), with
+   * eta(T) = max(eff_min, 1 - exp(-(T - eff_offset) / eff_lag)). eff_lag = 0:
+   * no cold-start penalty. */
+  double eff_offset_C, eff_lag_K, eff_min;
 } hev__ice_thermal;
 
 /* Defaults for a 1.5-2.0 l gasoline engine (docs/model/control.md gives each
@@ -163,5 +168,11 @@ typedef struct hev__ice_thermal {
  * temperature as it is (clamped). */
 double hev__ice_thermal_step(const hev__ice_thermal *t, double temperature_C, double fuel_power_W,
                              double brake_power_W, double dt_s);
+
+/* The factor on the map's fuel rate of an ICE at temperature_C:
+ * eta(thermostat) / eta(T) >= 1, exactly 1 at or above the thermostat and
+ * with eff_lag_K <= 0 (or a parameter that is not finite); a NaN temperature
+ * reads as ambient. */
+double hev__ice_cold_fuel_factor(const hev__ice_thermal *t, double temperature_C);
 
 #endif /* HEV_CONTROL_SUPERVISOR_H */

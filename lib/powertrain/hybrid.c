@@ -167,7 +167,7 @@ HOT void ice_put(const hev__powertrain *pt, const hev__column *c, double w, doub
                  hev__cand *r, hev__op *op) {
   r->ice_on = 1;
   r->ice_power_W = p;
-  r->fuel_g_per_s = fuel_cut ? 0.0 : hev__ice_row_fuel(&pt->ice, &c->row, T);
+  r->fuel_g_per_s = fuel_cut ? 0.0 : c->fuel_factor * hev__ice_row_fuel(&pt->ice, &c->row, T);
   if (T > c->t_max * (1.0 + TOL)) r->feasible = 0;
   if (op) {
     op->ice_speed_radps = w;
@@ -469,7 +469,7 @@ static int32_t column_dead(const hev__hybrid_step *hs, const hev__column *c) {
 }
 
 int32_t hev__hybrid_columns(const hev__powertrain *pt, const hev__demand *d, double soc, double dt,
-                            hev__hybrid_step *hs, hev__column *cols) {
+                            double ice_fuel_factor, hev__hybrid_step *hs, hev__column *cols) {
   int32_t n = 0;
   const hev__ice *ice = &pt->ice;
   hs->demand = *d;
@@ -578,7 +578,10 @@ int32_t hev__hybrid_columns(const hev__powertrain *pt, const hev__demand *d, dou
       }
     }
   }
-  for (int32_t i = 0; i < n; i++) cols[i].dead = column_dead(hs, &cols[i]);
+  for (int32_t i = 0; i < n; i++) {
+    cols[i].dead = column_dead(hs, &cols[i]);
+    cols[i].fuel_factor = ice_fuel_factor;
+  }
   return n;
 }
 

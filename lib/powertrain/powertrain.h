@@ -166,6 +166,7 @@ typedef struct hev__column {
   double p_drag;          /* overrun: power the dragged ICE absorbs (< 0) */
   double p_gen_max;       /* idle: what the generators can absorb */
   hev__ice_row row;       /* the ICE map row at w_ice */
+  double fuel_factor;     /* on the map's fuel: the cold-start factor of the step (1 when warm) */
   /* machines: input side (P2 at the gearbox input, P1/P0 on the crank),
    * output side (P3 at the final-drive input, then P4 at the wheels) */
   hev__em_node in[3], out[4];
@@ -200,9 +201,11 @@ typedef struct hev__hybrid_step {
 int32_t hev__hybrid_max_columns(const hev__powertrain *pt);
 int32_t hev__hybrid_max_levels(const hev__powertrain *pt);
 /* Lay out the columns of demand d with the battery at soc over dt_s (room
- * for hev__hybrid_max_columns(pt)); returns how many. */
+ * for hev__hybrid_max_columns(pt)); returns how many. ice_fuel_factor (>= 1,
+ * 1 when warm) multiplies the ICE map's fuel rate in every candidate: the
+ * cold-start factor (hev__ice_cold_fuel_factor). */
 int32_t hev__hybrid_columns(const hev__powertrain *pt, const hev__demand *d, double soc, double dt_s,
-                            hev__hybrid_step *hs, hev__column *cols);
+                            double ice_fuel_factor, hev__hybrid_step *hs, hev__column *cols);
 /* Candidate `level` (0 .. n_levels - 1) of column c, in full: machine
  * operating points (eqs. 1-6), the bus balance (eq. 7) and the battery's
  * answer (eqs. A7-A12). Infeasible candidates have feasible = 0. */

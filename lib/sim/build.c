@@ -39,6 +39,17 @@ int hev__vehicle_build(struct hev_vehicle *v, const struct hev_spec *s, hev__err
   pt->cutoff_radps = hev__spec_num(s, HEV__K_ICE_CUTOFF_SPEED) * RPM;
   pt->torque_reserve = hev__spec_num(s, HEV__K_GEAR_RESERVE);
 
+  /* the ICE's lumped thermal model: every vehicle's (the cold start) */
+  pt->thermal.heat_capacity_J_per_K = 1000.0 * hev__spec_num(s, HEV__K_ICE_HEATCAP);
+  pt->thermal.heat_fraction = hev__spec_num(s, HEV__K_ICE_HEATFRAC);
+  pt->thermal.conductance_W_per_K = hev__spec_num(s, HEV__K_ICE_COND);
+  pt->thermal.eff_lag_K = hev__spec_num(s, HEV__K_ICE_EFF_LAG);
+  pt->thermal.eff_offset_C = hev__spec_num(s, HEV__K_ICE_EFF_OFFSET);
+  pt->thermal.eff_min = hev__spec_num(s, HEV__K_ICE_EFF_MIN);
+  pt->thermal.thermostat_C = hev__spec_num(s, HEV__K_ICE_THERMOSTAT);
+  pt->thermal.ambient_C = hev__spec_num(s, HEV__K_AMBIENT);
+  pt->ice_t0_C = hev__spec_num(s, HEV__K_ICE_T0);
+
   hev__ice_params ip;
   hev__spec_ice_params(s, v->fuel->lhv_J_per_g, &ip);
   if ((st = hev__ice_build(&pt->ice, &ip, &v->alloc, err))) return st;
@@ -123,12 +134,6 @@ static int build_hybrid(struct hev_vehicle *v, const struct hev_spec *s, hev__er
   im->max_power_rate_W_per_s = hev__spec_num(s, HEV__K_ICEM_RATE) * pt->ice.rated_power_W;
   im->warm_up_only_when_on = 0;
   im->start_only_when_forced = 0;
-  pt->thermal.heat_capacity_J_per_K = 1000.0 * hev__spec_num(s, HEV__K_ICE_HEATCAP);
-  pt->thermal.heat_fraction = hev__spec_num(s, HEV__K_ICE_HEATFRAC);
-  pt->thermal.conductance_W_per_K = hev__spec_num(s, HEV__K_ICE_COND);
-  pt->thermal.thermostat_C = hev__spec_num(s, HEV__K_ICE_THERMOSTAT);
-  pt->thermal.ambient_C = hev__spec_num(s, HEV__K_AMBIENT);
-  pt->ice_t0_C = hev__spec_num(s, HEV__K_ICE_T0);
   pt->n_ice_power = (int32_t)hev__spec_num(s, HEV__K_CTRL_ICE_POWERS);
   pt->n_ice_speed = (int32_t)hev__spec_num(s, HEV__K_CTRL_ICE_SPEEDS);
   v->soc0 = v->soc0_spec = hev__spec_num(s, HEV__K_BAT_SOC0);

@@ -25,6 +25,7 @@ void hev__vehicle_reset(struct hev_vehicle *v, double time0_s) {
   v->ice_state.on = 0;
   v->ice_state.time_in_state_s = INFINITY;
   v->ice_state.temperature_C = v->ice_t0_C;
+  v->state.ice_temperature_C = v->ice_t0_C;
   v->ice_state.speed_rpm = 0.0;
   v->ice_state.power_W = 0.0;
   v->state.time_s = time0_s;
@@ -130,7 +131,8 @@ static int choose(struct hev_vehicle *v, const hev__demand *d, const hev__sup_de
                   int32_t *n_feasible) {
   const hev__powertrain *pt = &v->pt;
   hev__search_stats stats = {0, 0};
-  int32_t n = hev__hybrid_columns(pt, d, soc, dt, v->hstep, v->cols);
+  double cold = hev__ice_cold_fuel_factor(&pt->thermal, v->ice_state.temperature_C); /* the step's start */
+  int32_t n = hev__hybrid_columns(pt, d, soc, dt, cold, v->hstep, v->cols);
   int found = hev__optimise_columns(pt, v->hstep, v->cols, n, sd, id, s / pt->ice.lhv_J_per_g, &v->cand, out, &stats);
   *evaluated += stats.candidates;
   *n_feasible = stats.feasible;
@@ -283,6 +285,9 @@ int hev__vehicle_step(struct hev_vehicle *v, double dt, double speed, double acc
   if (!finite_op(op))
     return hev__fail(&v->err, HEV_ERR_SIMULATION, "step %d: the chosen operating point is not finite",
                      (int)v->tot.steps + 1);
+  /* a cold ICE burns more for the same work (the same factor on every
+   * candidate: the choice of gear does not change) */
+  op->fuel_g_per_s *= hev__ice_cold_fuel_factor(&v->pt.thermal, v->ice_state.temperature_C);
   int32_t mode = d.speed_mps <= 0.0 ? HEV_MODE_STANDSTILL : d.power_W < 0.0 ? HEV_MODE_BRAKE : HEV_MODE_ICE;
   account(v, op, &d, dt, deficit, v->pt.aux_power_W);
   v->tot.time_mode_s[mode] += dt;
@@ -290,5 +295,9 @@ int hev__vehicle_step(struct hev_vehicle *v, double dt, double speed, double acc
   v->tot.time_propulsion_s[op->mode] += dt;
   update_state(v, op, &d, dt, accel, slope, deficit, mode, v->pt.aux_power_W);
   v->state.supervisor_state = HEV_SUPERVISOR_ICE;
+  v->ice_state.temperature_C = hev__ice_thermal_step(&v->pt.thermal, v->ice_state.temperature_C,
+                                                     op->fuel_g_per_s * v->pt.ice.lhv_J_per_g,
+                                                     op->ice_on ? op->ice_power_W : 0.0, dt);
+  v->state.ice_temperature_C = v->ice_state.temperature_C;
   return HEV_OK;
 }

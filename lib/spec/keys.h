@@ -235,6 +235,12 @@
       "Heat conductance from the ICE to ambient.") \
   NUM(ICE_THERMOSTAT, "ice.thermal.thermostat_C", "degC", 90.0, 20.0, 150.0, 0, \
       "Temperature the thermostat holds the warm ICE at.") \
+  NUM(ICE_EFF_LAG, "ice.thermal.efficiency_lag_K", "K", 25.0, 0.0, 200.0, 0, \
+      "Cold-start efficiency: the ICE's efficiency is its map's times eta(T) / eta(thermostat), eta(T) = max(efficiency_min, 1 - exp(-(T - efficiency_offset_C) / efficiency_lag_K)); the exponential form and its defaults are FASTSim-hot's (docs/model/control.md). 0: no cold-start penalty.") \
+  NUM(ICE_EFF_OFFSET, "ice.thermal.efficiency_offset_C", "degC", 0.0, -50.0, 100.0, 0, \
+      "Temperature at which the cold-start model's eta(T) reaches efficiency_min (its offset).") \
+  NUM(ICE_EFF_MIN, "ice.thermal.efficiency_min", "1", 0.2, 0.05, 1.0, 0, \
+      "Least eta(T) of the cold-start model.") \
   HEV__EM_ALL(NUM, ARR)
 /* clang-format on */
 

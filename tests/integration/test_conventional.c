@@ -363,6 +363,8 @@ static void fuel_by_hand_with_a_linear_map(void **state) {
   assert_int_equal(hev_spec_set(s, "ice.rated_speed_rpm", 6200), HEV_OK);
   assert_int_equal(hev_spec_set(s, "ice.max_speed_rpm", 6200), HEV_OK);
   assert_int_equal(hev_spec_set(s, "ice.rated_power_kW", 250.0 * 6200 * pi / 30 / 1000), HEV_OK);
+  /* the map alone: no cold-start factor (test_procedure checks that one) */
+  assert_int_equal(hev_spec_set(s, "ice.thermal.efficiency_lag_K", 0.0), HEV_OK);
   hev_vehicle *v = NULL;
   if (hev_vehicle_create(ctx, s, &v)) fail_msg("%s", hev_last_error(ctx));
   double t[61], sp[61];

@@ -166,6 +166,44 @@ static void ice_start_options(void **state) {
   drop(&f);
 }
 
+/* The cold-start fuel factor on a conventional vehicle (docs/model/control.md
+ * section 5): a cold start burns more, most of it in the Low phase; with the
+ * factor off the temperature changes nothing. */
+static void cold_start_conventional(void **state) {
+  (void)state;
+  fixture f;
+  make(&f, "conventional-hatchback");
+  hev_cycle *c = cycle(&f, "wltc3b");
+  double fuel[2][2], low[2];
+  for (int off = 0; off < 2; off++) {
+    if (off) {
+      hev_vehicle_destroy(f.v);
+      assert_int_equal(hev_spec_set(f.spec, "ice.thermal.efficiency_lag_K", 0.0), HEV_OK);
+      assert_int_equal(hev_vehicle_create(f.ctx, f.spec, &f.v), HEV_OK);
+    }
+    for (int hot = 0; hot < 2; hot++) {
+      hev_phase_result ph[4];
+      hev_run_options o = phase_options(ph, 4);
+      o.ice_start = hot ? HEV_ICE_START_HOT : HEV_ICE_START_COLD;
+      hev_summary s = {0};
+      s.struct_size = sizeof s;
+      assert_int_equal(hev_run(f.v, c, &o, &s, NULL, NULL), HEV_OK);
+      fuel[off][hot] = s.fuel_g;
+      if (!off) low[hot] = ph[0].fuel_g;
+    }
+  }
+  assert_true(fuel[0][0] > fuel[0][1]);
+  /* most of the extra fuel is burnt in the Low phase, while the ICE warms */
+  assert_true(low[0] - low[1] > 0.5 * (fuel[0][0] - fuel[0][1]));
+  /* the Low phase's penalty is of the order the literature reports: a few to
+   * a few tens of per cent, not a factor */
+  assert_true(low[0] / low[1] > 1.02 && low[0] / low[1] < 1.5);
+  assert_double_near(fuel[1][0], fuel[1][1], 0.0); /* no factor: the temperature does not matter */
+  assert_double_near(fuel[0][1], fuel[1][1], 1e-9 * fuel[1][1]); /* a warm start runs on the map */
+  hev_cycle_destroy(c);
+  drop(&f);
+}
+
 static hev_procedure_result run_procedure(fixture *f, int32_t p, hev_phase_result *ph, int64_t cap) {
   hev_procedure_options po = HEV_PROCEDURE_OPTIONS_INIT;
   po.procedure = p;
@@ -366,7 +404,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(phases_add_up),  cmocka_unit_test(phases_refused),  cmocka_unit_test(ice_start_options),
       cmocka_unit_test(wltp_headline),  cmocka_unit_test(ftp75_weighting), cmocka_unit_test(phev_weighting),
-      cmocka_unit_test(procedure_refused),
+      cmocka_unit_test(procedure_refused),   cmocka_unit_test(cold_start_conventional),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

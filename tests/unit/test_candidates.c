@@ -58,7 +58,7 @@ static int32_t check_demand(fixture *f, double v_kmh, double p_kW, double soc, i
   d.speed_mps = v_kmh / 3.6;
   d.power_W = 1000.0 * p_kW;
   d.force_N = d.speed_mps > 0.0 ? d.power_W / d.speed_mps : 0.0;
-  int32_t n = hev__hybrid_columns(pt, &d, soc, 1.0, v->hstep, v->cols);
+  int32_t n = hev__hybrid_columns(pt, &d, soc, 1.0, 1.0, v->hstep, v->cols);
   assert_true(n > 0 && n <= hev__hybrid_max_columns(pt));
   int32_t all = 0;
   long dead_infeasible = 0;

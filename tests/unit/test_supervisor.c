@@ -510,13 +510,13 @@ static void timers_in_sequence(void **state) {
 static hev__ice_thermal thermal_defaults(void) {
   hev__ice_thermal t = {HEV__ICE_THERMAL_HEAT_CAPACITY_J_PER_K, HEV__ICE_THERMAL_HEAT_FRACTION,
                         HEV__ICE_THERMAL_CONDUCTANCE_W_PER_K, HEV__ICE_THERMAL_THERMOSTAT_C,
-                        HEV__ICE_THERMAL_AMBIENT_C};
+                        HEV__ICE_THERMAL_AMBIENT_C, 0.0, 0.0, 0.0}; /* no cold-start factor: the warm-up only */
   return t;
 }
 
 static void thermal_one_step(void **state) {
   (void)state;
-  hev__ice_thermal t = {30000.0, 0.35, 10.0, 90.0, 23.0};
+  hev__ice_thermal t = {30000.0, 0.35, 10.0, 90.0, 23.0, 0.0, 0.0, 0.0};
   /* 40 C, 20 kW of fuel, 5 kW brake, 1 s: heat 0.35 * 15 kW = 5250 W, loss
    * to ambient 10 * (40 - 23) = 170 W: 40 + 5080 / 30000 */
   assert_double_near(hev__ice_thermal_step(&t, 40.0, 20e3, 5e3, 1.0), 40.0 + 5080.0 / 30000.0, 1e-12);
@@ -543,7 +543,7 @@ static void thermal_one_step(void **state) {
 
 static void thermal_steady_state_and_clamp(void **state) {
   (void)state;
-  hev__ice_thermal t = {30000.0, 0.35, 10.0, 90.0, 23.0};
+  hev__ice_thermal t = {30000.0, 0.35, 10.0, 90.0, 23.0, 0.0, 0.0, 0.0};
   /* 2.5 kW fuel, 1 kW brake: 525 W of heat, equilibrium 23 + 52.5 = 75.5 C,
    * below the thermostat; C/G = 3000 s, 1e5 s is 33 time constants */
   double T = 23.0;
@@ -585,7 +585,7 @@ static void thermal_steady_state_and_clamp(void **state) {
  *    earlier than the exact t* = tau ln r by t* (1 - a / (-ln(1 - a))) <~ t* a/2,
  *    and the first step at or above T_w ends in [t_e, t_e + dt). */
 static void check_warm_up(double dt) {
-  hev__ice_thermal t = {30000.0, 0.35, 10.0, 90.0, 23.0};
+  hev__ice_thermal t = {30000.0, 0.35, 10.0, 90.0, 23.0, 0.0, 0.0, 0.0};
   const double heat = 0.35 * 15e3, t0 = 23.0, tw = 70.0;
   const double tau = t.heat_capacity_J_per_K / t.conductance_W_per_K, teq = t.ambient_C + heat / t.conductance_W_per_K;
   const double a = dt / tau;
@@ -627,9 +627,9 @@ static void thermal_never_nan(void **state) {
   const size_t n = sizeof special / sizeof special[0];
   hev__ice_thermal sets[4];
   sets[0] = thermal_defaults();
-  sets[1] = (hev__ice_thermal){NAN, NAN, NAN, NAN, NAN};
-  sets[2] = (hev__ice_thermal){0.0, -1.0, -5.0, INFINITY, -INFINITY};
-  sets[3] = (hev__ice_thermal){1e-300, 2.0, 1e300, 90.0, 23.0};
+  sets[1] = (hev__ice_thermal){NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
+  sets[2] = (hev__ice_thermal){0.0, -1.0, -5.0, INFINITY, -INFINITY, INFINITY, -1.0, -1.0};
+  sets[3] = (hev__ice_thermal){1e-300, 2.0, 1e300, 90.0, 23.0, 0.0, 1e-300, 0.2};
   for (size_t s = 0; s < 4; s++)
     for (size_t i = 0; i < n; i++)
       for (size_t j = 0; j < n; j++)
@@ -650,9 +650,33 @@ static void thermal_never_nan(void **state) {
   assert_double_near(hev__ice_thermal_step(&t, 60.0, 20e3, 5e3, NAN), 60.0, 0.0);      /* no step */
   assert_double_near(hev__ice_thermal_step(&t, 60.0, INFINITY, 0.0, 1.0), 90.0, 0.0);  /* held */
   assert_double_near(hev__ice_thermal_step(&t, INFINITY, 0.0, 0.0, 0.0), 90.0, 0.0);
-  hev__ice_thermal bad = {NAN, NAN, NAN, NAN, NAN}; /* every parameter falls back on its default */
+  hev__ice_thermal bad = {NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN}; /* every parameter falls back on its default */
   assert_double_near(hev__ice_thermal_step(&bad, 40.0, 20e3, 5e3, 1.0), hev__ice_thermal_step(&t, 40.0, 20e3, 5e3, 1.0),
                      0.0);
+}
+
+/* k(T) = eta(90) / eta(T), eta(T) = max(0.2, 1 - exp(-T / 25)) (docs/model/control.md
+ * section 5): eta(23) = 1 - e^-0.92 = 0.601480, eta(90) = 1 - e^-3.6 = 0.972676,
+ * k(23) = 0.972676 / 0.601480 = 1.6171356; eta(-7) is the floor 0.2, k = 4.863382. */
+static void cold_start_fuel_factor(void **state) {
+  (void)state;
+  hev__ice_thermal t = thermal_defaults();
+  t.eff_offset_C = 0.0, t.eff_lag_K = 25.0, t.eff_min = 0.2;
+  double e23 = 1.0 - exp(-23.0 / 25.0), e90 = 1.0 - exp(-90.0 / 25.0);
+  assert_double_near(e23, 0.601480, 1e-6);
+  assert_double_near(hev__ice_cold_fuel_factor(&t, 23.0), e90 / e23, 1e-15);
+  assert_double_near(hev__ice_cold_fuel_factor(&t, 23.0), 1.6171356, 1e-7);
+  assert_double_near(hev__ice_cold_fuel_factor(&t, -7.0), e90 / 0.2, 1e-15);
+  assert_double_near(hev__ice_cold_fuel_factor(&t, 90.0), 1.0, 0.0); /* warm: the map exactly */
+  assert_double_near(hev__ice_cold_fuel_factor(&t, 120.0), 1.0, 0.0);
+  assert_double_near(hev__ice_cold_fuel_factor(&t, NAN), hev__ice_cold_fuel_factor(&t, 23.0), 0.0); /* ambient */
+  /* decreasing towards the thermostat */
+  for (double T = -40.0; T < 90.0; T += 0.5)
+    assert_true(hev__ice_cold_fuel_factor(&t, T) >= hev__ice_cold_fuel_factor(&t, T + 0.5));
+  t.eff_lag_K = 0.0; /* off */
+  assert_double_near(hev__ice_cold_fuel_factor(&t, 23.0), 1.0, 0.0);
+  t.eff_lag_K = NAN;
+  assert_double_near(hev__ice_cold_fuel_factor(&t, 23.0), 1.0, 0.0);
 }
 
 int main(void) {
@@ -674,6 +698,7 @@ int main(void) {
     cmocka_unit_test(thermal_steady_state_and_clamp),
     cmocka_unit_test(thermal_warm_up_vs_analytic),
     cmocka_unit_test(thermal_never_nan),
+    cmocka_unit_test(cold_start_fuel_factor),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
