@@ -64,13 +64,15 @@ endif()
 if(NOT HEVSIM_WITH_CVODE STREQUAL "OFF")
   find_path(CVODE_INCLUDE_DIR cvode/cvode.h)
   find_library(CVODE_LIBRARY sundials_cvode)
-  if(CVODE_INCLUDE_DIR AND CVODE_LIBRARY)
+  # the archive, embedded in the shared library (no SUNDIALS at run time)
+  find_library(CVODE_STATIC_LIBRARY libsundials_cvode.a)
+  if(CVODE_INCLUDE_DIR AND CVODE_LIBRARY AND CVODE_STATIC_LIBRARY)
     set(HEVSIM_HAVE_CVODE 1)
   elseif(HEVSIM_WITH_CVODE STREQUAL "ON")
     message(FATAL_ERROR "HEVSIM_WITH_CVODE=ON but cvode/cvode.h / libsundials_cvode were not found (apt-get install libsundials-dev)")
   endif()
 endif()
-message(STATUS "hevsim: CVODE found=${HEVSIM_HAVE_CVODE}, KLU found=${HEVSIM_HAVE_KLU} (not used before the integrator release)")
+message(STATUS "hevsim: CVODE found=${HEVSIM_HAVE_CVODE} (the integrator), KLU found=${HEVSIM_HAVE_KLU} (not used yet)")
 
 # ------------------------------------------------------ generated sources
 configure_file(include/hevsim/hevsim_version.h.in
@@ -115,10 +117,19 @@ endif()
 target_compile_definitions(hevsim_obj PRIVATE HEVSIM_HAVE_CVODE=${HEVSIM_HAVE_CVODE}
                                               HEVSIM_HAVE_KLU=${HEVSIM_HAVE_KLU})
 target_link_libraries(hevsim_obj PRIVATE PkgConfig::JANSSON hev_dep_csv)
+if(HEVSIM_HAVE_CVODE)
+  target_include_directories(hevsim_obj SYSTEM PRIVATE ${CVODE_INCLUDE_DIR})
+endif()
 
 set(HEV_VERSION_SCRIPT ${PROJECT_SOURCE_DIR}/lib/hevsim.map)
 add_library(hevsim SHARED $<TARGET_OBJECTS:hevsim_obj>)
 target_link_libraries(hevsim PRIVATE PkgConfig::JANSSON hev_dep_csv m)
+if(HEVSIM_HAVE_CVODE)
+  # SUNDIALS' archive inside the shared library, its symbols hidden: the
+  # library needs no SUNDIALS package at run time (docs/building.md).
+  target_link_libraries(hevsim PRIVATE ${CVODE_STATIC_LIBRARY})
+  target_link_options(hevsim PRIVATE "LINKER:--exclude-libs,ALL")
+endif()
 target_link_options(hevsim PRIVATE "LINKER:--version-script=${HEV_VERSION_SCRIPT}")
 if(NOT HEVSIM_SANITIZE)
   target_link_options(hevsim PRIVATE "LINKER:--no-undefined")
@@ -135,6 +146,10 @@ set_target_properties(hevsim_static PROPERTIES OUTPUT_NAME hevsim)
 target_link_libraries(hevsim_static INTERFACE
   $<BUILD_INTERFACE:PkgConfig::JANSSON> $<BUILD_INTERFACE:hev_dep_csv>
   $<INSTALL_INTERFACE:hevsim::dep_jansson> $<INSTALL_INTERFACE:hevsim::dep_csv> m)
+if(HEVSIM_HAVE_CVODE)
+  target_link_libraries(hevsim_static INTERFACE
+    $<BUILD_INTERFACE:${CVODE_LIBRARY}> $<INSTALL_INTERFACE:hevsim::dep_sundials_cvode>)
+endif()
 target_compile_definitions(hevsim_static INTERFACE HEVSIM_STATIC_DEFINE)
 
 foreach(_t hevsim hevsim_static)
@@ -189,6 +204,10 @@ foreach(_d LIBDIR INCLUDEDIR)
   endif()
 endforeach()
 set(HEV_PC_PREFIX "@HEV_PC_PREFIX@")     # left for the install step
+set(HEV_PC_CVODE "")
+if(HEVSIM_HAVE_CVODE)
+  set(HEV_PC_CVODE " -lsundials_cvode")   # the static library's; the shared one embeds it
+endif()
 configure_file(pkgconfig/hevsim.pc.in ${PROJECT_BINARY_DIR}/pkgconfig/hevsim.pc.in @ONLY)
 install(CODE "
   set(HEV_PC_PREFIX \"\${CMAKE_INSTALL_PREFIX}\")

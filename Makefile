@@ -5,6 +5,7 @@
 #                  1. -Werror build, ctest
 #                  2. AddressSanitizer + UndefinedBehaviorSanitizer build (gcc), ctest
 #                  3. the C tests (labels unit, integration) under valgrind
+#                  4. a build without SUNDIALS (HEVSIM_WITH_CVODE=OFF), ctest
 #   make clean   remove the build directories made here
 #
 # Both first run `make deps`, which installs the Debian packages that are
@@ -13,6 +14,7 @@
 
 BUILD_DIR  ?= build
 ASAN_DIR   ?= build-asan
+PLAIN_DIR  ?= build-nocvode
 JOBS       ?= 2
 CMAKE      ?= cmake
 CTEST      ?= ctest
@@ -21,14 +23,14 @@ ASAN_CC    ?= gcc
 # libc6-dev and binutils come with g++ anyway; they are named because the
 # build needs the C headers and the tests call nm and readelf.
 DEB_PACKAGES := cmake make gcc g++ libc6-dev binutils pkg-config \
-                libjansson-dev libcsv-dev libcmocka-dev valgrind
+                libjansson-dev libcsv-dev libcmocka-dev valgrind libsundials-dev
 
 SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
 # One step after the other; each step is parallel inside (-j $(JOBS)).
 .NOTPARALLEL:
 MAKEFLAGS += --no-print-directory
-.PHONY: run test clean deps test-werror test-sanitize test-valgrind validation
+.PHONY: run test clean deps test-werror test-sanitize test-valgrind test-nocvode validation
 
 # HEVSIM_WERROR is set explicitly: `make test` turns it on in the same build
 # directory, and a warning must not stop `make run`.
@@ -44,18 +46,26 @@ validation: deps
 	$(CMAKE) --build $(BUILD_DIR) -j $(JOBS) --target test_validation
 	HEVSIM_TEST_DATA=$(CURDIR)/tests/data HEVSIM_VALIDATION_WRITE=1 $(BUILD_DIR)/tests/test_validation
 
-test: deps test-werror test-sanitize test-valgrind
-	@echo "make test: all passed (-Werror build, ASan+UBSan, valgrind)"
+test: deps test-werror test-sanitize test-valgrind test-nocvode
+	@echo "make test: all passed (-Werror build, ASan+UBSan, valgrind, without CVODE)"
+
+# The library without SUNDIALS: everything but the CVODE integrator builds
+# and passes (the CVODE tests skip themselves).
+test-nocvode:
+	@echo "== make test 4/4: build without CVODE in $(PLAIN_DIR)/, ctest"
+	$(CMAKE) -S . -B $(PLAIN_DIR) -DCMAKE_BUILD_TYPE=Release -DHEVSIM_WERROR=ON -DHEVSIM_WITH_CVODE=OFF
+	$(CMAKE) --build $(PLAIN_DIR) -j $(JOBS)
+	$(CTEST) --test-dir $(PLAIN_DIR) --output-on-failure --no-tests=error -j $(JOBS)
 
 test-werror:
-	@echo "== make test 1/3: -Werror build in $(BUILD_DIR)/, ctest"
+	@echo "== make test 1/4: -Werror build in $(BUILD_DIR)/, ctest"
 	$(CMAKE) -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DHEVSIM_WERROR=ON
 	$(CMAKE) --build $(BUILD_DIR) -j $(JOBS)
 	$(CTEST) --test-dir $(BUILD_DIR) --output-on-failure --no-tests=error -j $(JOBS)
 
 # -O1 -g without NDEBUG: readable reports, and assert() stays on.
 test-sanitize:
-	@echo "== make test 2/3: ASan+UBSan build in $(ASAN_DIR)/, ctest"
+	@echo "== make test 2/4: ASan+UBSan build in $(ASAN_DIR)/, ctest"
 	$(CMAKE) -S . -B $(ASAN_DIR) -DCMAKE_C_COMPILER=$(ASAN_CC) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g" -DHEVSIM_SANITIZE=address,undefined
 	$(CMAKE) --build $(ASAN_DIR) -j $(JOBS)
@@ -65,7 +75,7 @@ test-sanitize:
 # (--leak-check=full --error-exitcode=9): any error or leak fails its test.
 # The valgrind reports of failed tests are printed from the memcheck logs.
 test-valgrind:
-	@echo "== make test 3/3: C tests under valgrind, in $(BUILD_DIR)/"
+	@echo "== make test 3/4: C tests under valgrind, in $(BUILD_DIR)/"
 	@rm -f $(BUILD_DIR)/Testing/Temporary/MemoryChecker.*.log
 	@$(CTEST) --test-dir $(BUILD_DIR) -T memcheck -L '^(unit|integration)$$' --no-tests=error --output-on-failure \
 	  -j $(JOBS) || { \
@@ -93,4 +103,4 @@ deps:
 	$$sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing
 
 clean:
-	rm -rf $(BUILD_DIR) $(ASAN_DIR)
+	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(PLAIN_DIR)

@@ -21,6 +21,7 @@ typedef struct run_args {
   const char *repeat; /* --repeat N */
   const char *procedure; /* --procedure NAME */
   const char *ice_start; /* --ice-start cold|hot */
+  const char *integrator; /* --integrator explicit|cvode */
   const char **sets; /* --set texts in command-line order */
   int n_sets;
 } run_args;
@@ -66,6 +67,8 @@ static int parse_args(int argc, char **argv, run_args *a) {
       once = &a->procedure;
     } else if ((r = cli_opt_value(argc, argv, &i, "run", name = "--ice-start", &v)) != 0) {
       once = &a->ice_start;
+    } else if ((r = cli_opt_value(argc, argv, &i, "run", name = "--integrator", &v)) != 0) {
+      once = &a->integrator;
     } else if ((r = cli_opt_value(argc, argv, &i, "run", "--set", &v)) != 0) {
       if (r > 0) {
         const char *eq = strchr(v, '=');
@@ -93,6 +96,10 @@ static int parse_args(int argc, char **argv, run_args *a) {
   if (a->procedure && (a->cs || a->cd || a->repeat || a->initial_soc || a->trace_path || a->ice_start))
     return cli_usage_error("run", "--procedure sets the runs itself: it excludes --cs, --cd, --repeat, "
                                   "--initial-soc, --ice-start and --trace");
+  if (a->integrator && strcmp(a->integrator, "explicit") != 0 && strcmp(a->integrator, "cvode") != 0)
+    return cli_usage_error("run", "--integrator needs explicit or cvode, got '%s'", a->integrator);
+  if (a->procedure && a->integrator)
+    return cli_usage_error("run", "--procedure runs with the explicit integrator: it excludes --integrator");
   if (a->ice_start && strcmp(a->ice_start, "cold") != 0 && strcmp(a->ice_start, "hot") != 0)
     return cli_usage_error("run", "--ice-start needs cold or hot, got '%s'", a->ice_start);
   return CLI_OK;
@@ -285,6 +292,7 @@ static int simulate(const run_args *a, hev_vehicle *veh, const hev_cycle *cycle,
   opts.charge_sustaining = a->cs;
   opts.charge_depleting = a->cd;
   if (a->ice_start) opts.ice_start = strcmp(a->ice_start, "hot") == 0 ? HEV_ICE_START_HOT : HEV_ICE_START_COLD;
+  if (a->integrator && strcmp(a->integrator, "cvode") == 0) opts.integrator = HEV_INTEGRATOR_CVODE;
   if (a->repeat) {
     char *end;
     long n = strtol(a->repeat, &end, 10);

@@ -86,6 +86,7 @@ static const summary_field fields[] = {
     INT_FIELD(n_phases),
     INT_FIELD(ice_start),
     DBL_FIELD(ice_start_temperature_C, "degC"),
+    INT_FIELD(integrator),
 };
 
 #define PH_INT(f) {#f, "", offsetof(hev_phase_result, f), 1}

@@ -414,6 +414,17 @@ enum hev_ice_start {
   HEV_ICE_START_GIVEN = 3    /**< at hev_run_options.ice_temperature_C */
 };
 
+/** How the continuous states (battery SoC, ICE temperature) advance within
+ * a step (hev_run_options.integrator, since 0.4.0; docs/model/integration.md). */
+enum hev_integrator {
+  HEV_INTEGRATOR_EXPLICIT = 0, /**< eq. 8 and one Euler step at the step's start values (default) */
+  HEV_INTEGRATOR_CVODE = 1     /**< SUNDIALS CVODE (BDF) with the chosen operating point held; a build option */
+};
+
+/** 1 if this build of the library has the integrator (enum hev_integrator),
+ * else 0 (since 0.4.0). */
+HEV_API int32_t hev_integrator_available(int32_t integrator);
+
 /** The results of one phase of a run (since 0.4.0; docs/outputs.md). A run
  * with repeats has one per phase of every repeat. */
 typedef struct hev_phase_result {
@@ -463,9 +474,11 @@ typedef struct hev_run_options {
                                  phases counts as one), in order; set phases[0].struct_size =
                                  sizeof(hev_phase_result) */
   int64_t phase_capacity;   /**< elements in phases; HEV_ERR_ARG if too few (hev_summary.n_phases tells) */
+  int32_t integrator;       /**< enum hev_integrator of the SoC and ICE temperature within each step */
+  int32_t reserved4;
 } hev_run_options;
 
-#define HEV_RUN_OPTIONS_INIT {sizeof(hev_run_options), -1.0, 0, 0, 0, 0, 0.0, 0.0, 0, 1, 0, 0, 0.0, 0, 0}
+#define HEV_RUN_OPTIONS_INIT {sizeof(hev_run_options), -1.0, 0, 0, 0, 0, 0.0, 0.0, 0, 1, 0, 0, 0.0, 0, 0, 0, 0}
 
 /** Results of a run. Every field is defined in docs/outputs.md. */
 typedef struct hev_summary {
@@ -533,6 +546,8 @@ typedef struct hev_summary {
   int32_t n_phases;             /**< phase results of the run (written to hev_run_options.phases if given) */
   int32_t ice_start;            /**< enum hev_ice_start of the run */
   double ice_start_temperature_C; /**< the ICE temperature it started from */
+  int32_t integrator;           /**< enum hev_integrator of the run */
+  int32_t reserved5;
 } hev_summary;
 
 /** Per-step trace callback: return 0 to go on, non-zero to stop the run

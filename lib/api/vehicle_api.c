@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cycle/cycle.h"
+#include "sim/integrator.h"
 #include "sim/run.h"
 #include "spec/spec.h"
 
@@ -100,7 +101,27 @@ static int check_options(hev_vehicle *v, const hev_run_options *o) {
   if (HAS_FIELD(o, phase_capacity) && (o->phase_capacity < 0 || (o->phase_capacity > 0 && !o->phases)))
     return hev__fail(&v->err, HEV_ERR_ARG, "phases: %lld elements given with a NULL buffer",
                      (long long)o->phase_capacity);
+  if (HAS_FIELD(o, integrator) && o->integrator != HEV_INTEGRATOR_EXPLICIT && o->integrator != HEV_INTEGRATOR_CVODE)
+    return hev__fail(&v->err, HEV_ERR_RANGE, "integrator: must be an enum hev_integrator (0 explicit, 1 cvode), got %d",
+                     (int)o->integrator);
+  if (HAS_FIELD(o, reserved4) && o->reserved4 != 0)
+    return hev__fail(&v->err, HEV_ERR_ARG, "reserved4: must be 0 (HEV_RUN_OPTIONS_INIT), got %d", (int)o->reserved4);
+  if (HAS_FIELD(o, integrator) && o->integrator == HEV_INTEGRATOR_CVODE) {
+    if (!hev__cvode_available())
+      return hev__fail(&v->err, HEV_ERR_UNSUPPORTED,
+                       "integrator: this build of the library has no CVODE (configure with HEVSIM_WITH_CVODE=ON and "
+                       "libsundials-dev installed)");
+    /* made once, here and not while stepping: creating it allocates */
+    if (!v->cvode) {
+      int st = hev__cvode_create(&v->alloc, v->pt.hybrid ? &v->pt.battery : NULL, &v->pt.thermal, &v->cvode, &v->err);
+      if (st) return st;
+    }
+  }
   return HEV_OK;
+}
+
+int32_t hev_integrator_available(int32_t integrator) {
+  return integrator == HEV_INTEGRATOR_EXPLICIT || (integrator == HEV_INTEGRATOR_CVODE && hev__cvode_available());
 }
 
 /* The ICE temperature a run starts from (enum hev_ice_start). */
@@ -123,6 +144,7 @@ static void apply_options(hev_vehicle *v, const hev_run_options *o) {
   v->soc0 = o && o->initial_soc >= 0.0 ? o->initial_soc : soc_default;
   v->s_const = o && HAS_FIELD(o, s_const) && o->s_const > 0.0 ? o->s_const : v->s_const_spec;
   v->ice_start = o && HAS_FIELD(o, ice_start) ? o->ice_start : HEV_ICE_START_VEHICLE;
+  v->integrator = o && HAS_FIELD(o, integrator) ? o->integrator : HEV_INTEGRATOR_EXPLICIT;
   v->ice_t0_C = ice_start_temperature(v, v->ice_start, o && HAS_FIELD(o, ice_temperature_C) ? o->ice_temperature_C : 0.0);
   v->drives = v->phases_per_drive = 0;
   v->cs_runs = 0;

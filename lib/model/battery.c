@@ -416,6 +416,16 @@ double hev__battery_ocv(const hev__battery *b, double soc) {
   return lerp_at(b->ocv_V, i, w);
 }
 
+void hev__battery_slopes_at(const hev__battery *b, double soc, hev__battery_point *slope) {
+  int32_t i = 0;
+  double w = 0.0;
+  grid_at(b, soc, &i, &w);
+  slope->ocv_V = (b->ocv_V[i + 1] - b->ocv_V[i]) * b->inv_dsoc;
+  slope->r0_dis_ohm = (b->r0_dis_ohm[i + 1] - b->r0_dis_ohm[i]) * b->inv_dsoc;
+  slope->r0_chg_ohm = (b->r0_chg_ohm[i + 1] - b->r0_chg_ohm[i]) * b->inv_dsoc;
+  if (!(soc > 0.0 && soc < 1.0)) slope->ocv_V = slope->r0_dis_ohm = slope->r0_chg_ohm = 0.0; /* held outside */
+}
+
 double hev__battery_r0(const hev__battery *b, double soc, double power_W) {
   int32_t i = 0;
   double w = 0.0;

@@ -123,6 +123,9 @@ typedef struct hev__battery_point {
   double ocv_V, r0_dis_ohm, r0_chg_ohm;
 } hev__battery_point;
 void hev__battery_point_at(const hev__battery *b, double soc, hev__battery_point *pt);
+/* d/dSoC of the same tables at soc (the segment's slope, per unit SoC; 0
+ * outside (0, 1), where the tables are held): the CVODE Jacobian. */
+void hev__battery_slopes_at(const hev__battery *b, double soc, hev__battery_point *slope);
 static inline int hev__battery_within(double v, double lo, double hi) {
   const double t = HEV__BATTERY_TOL;
   return v >= lo - t * fabs(lo) && v <= hi + t * fabs(hi);

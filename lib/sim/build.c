@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cycle/cycle.h"
+#include "sim/integrator.h"
 #include "sim/vehicle.h"
 #include "spec/params.h"
 
@@ -82,6 +83,8 @@ void hev__vehicle_release(struct hev_vehicle *v) {
   hev__free(&v->alloc, v->cand_mem);
   hev__cycle_free(v->procedure_cycle);
   v->procedure_cycle = NULL;
+  hev__cvode_free(v->cvode);
+  v->cvode = NULL;
   v->cand_mem = NULL;
   v->cols = NULL;
   v->hstep = NULL;

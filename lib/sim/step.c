@@ -7,6 +7,7 @@
 
 #include "control/ecms.h"
 #include "control/optimiser.h"
+#include "sim/integrator.h"
 #include "sim/vehicle.h"
 
 #define RPM (3.14159265358979323846 / 30.0)
@@ -123,6 +124,27 @@ static int32_t hybrid_mode(const hev__op *op, const hev__demand *d) {
   return HEV_MODE_ICE;
 }
 
+/* The SoC (eq. 8; the vehicle's soc if it has no battery) and the ICE
+ * temperature after a step with op held, by the run's integrator
+ * (docs/model/integration.md). Changes nothing in the vehicle. */
+static int advance_states(struct hev_vehicle *v, const hev__op *op, double soc, double dt, double *soc_next,
+                          double *t_next) {
+  const hev__powertrain *pt = &v->pt;
+  double fuel_W = op->fuel_g_per_s * pt->ice.lhv_J_per_g, brake_W = op->ice_on ? op->ice_power_W : 0.0;
+  if (v->integrator == HEV_INTEGRATOR_CVODE) {
+    hev__held h = {op->battery_power_W, fuel_W, brake_W};
+    double s = soc, T = v->ice_state.temperature_C;
+    int st = hev__cvode_step(v->cvode, &h, dt, &s, &T, &v->err);
+    if (st) return st;
+    *soc_next = s;
+    *t_next = T;
+    return HEV_OK;
+  }
+  *soc_next = pt->hybrid ? hev__battery_soc_after(&pt->battery, soc, op->battery_current_A, dt) : soc;
+  *t_next = hev__ice_thermal_step(&pt->thermal, v->ice_state.temperature_C, fuel_W, brake_W, dt);
+  return HEV_OK;
+}
+
 /* The columns of candidates for demand d and the optimiser's choice among
  * them, admitted or not by the supervisor and the ICE manager; 0 if none
  * is feasible. */
@@ -214,7 +236,9 @@ static int hybrid_step(struct hev_vehicle *v, const hev__demand *d, double dt, d
                      "DC/DC %g, brakes %g W)",
                      (int)v->tot.steps + 1, op->loss_clutch_W, op->loss_gearbox_W, op->loss_fd_W, op->loss_em_W,
                      op->loss_dcdc_W, op->brake_power_W);
-  double soc_next = hev__battery_soc_after(&pt->battery, soc, op->battery_current_A, dt);
+  double soc_next = 0.0, t_next = 0.0;
+  int adv = advance_states(v, op, soc, dt, &soc_next, &t_next);
+  if (adv) return adv;
   double stored = hev__battery_energy_between(&pt->battery, soc, soc_next); /* > 0 charged */
   /* checked before anything is booked, so a failed step changes nothing */
   if (!(isfinite(soc_next) && isfinite(op->fuel_g_per_s) && isfinite(op->battery_power_W) && isfinite(stored)))
@@ -242,9 +266,7 @@ static int hybrid_step(struct hev_vehicle *v, const hev__demand *d, double dt, d
     st->em_power_mech_W[p] = op->em_mech_W[p];
     st->em_power_el_W[p] = op->em_el_W[p];
   }
-  double fuel_W = op->fuel_g_per_s * pt->ice.lhv_J_per_g;
-  v->ice_state.temperature_C =
-      hev__ice_thermal_step(&pt->thermal, v->ice_state.temperature_C, fuel_W, op->ice_on ? op->ice_power_W : 0.0, dt);
+  v->ice_state.temperature_C = t_next;
   /* counts the starts (off -> on) the ICE manager's state sees */
   hev__ice_state_advance(&v->ice_state, op->ice_on, dt, op->ice_on ? op->ice_speed_radps / RPM : 0.0, &t->ice_starts);
   v->ice_state.power_W = op->ice_on ? op->ice_power_W : 0.0; /* for the power rate limit */
@@ -288,6 +310,9 @@ int hev__vehicle_step(struct hev_vehicle *v, double dt, double speed, double acc
   /* a cold ICE burns more for the same work (the same factor on every
    * candidate: the choice of gear does not change) */
   op->fuel_g_per_s *= hev__ice_cold_fuel_factor(&v->pt.thermal, v->ice_state.temperature_C);
+  double soc_unused = 0.0, t_next = 0.0;
+  int st = advance_states(v, op, 0.0, dt, &soc_unused, &t_next);
+  if (st) return st;
   int32_t mode = d.speed_mps <= 0.0 ? HEV_MODE_STANDSTILL : d.power_W < 0.0 ? HEV_MODE_BRAKE : HEV_MODE_ICE;
   account(v, op, &d, dt, deficit, v->pt.aux_power_W);
   v->tot.time_mode_s[mode] += dt;
@@ -295,9 +320,7 @@ int hev__vehicle_step(struct hev_vehicle *v, double dt, double speed, double acc
   v->tot.time_propulsion_s[op->mode] += dt;
   update_state(v, op, &d, dt, accel, slope, deficit, mode, v->pt.aux_power_W);
   v->state.supervisor_state = HEV_SUPERVISOR_ICE;
-  v->ice_state.temperature_C = hev__ice_thermal_step(&v->pt.thermal, v->ice_state.temperature_C,
-                                                     op->fuel_g_per_s * v->pt.ice.lhv_J_per_g,
-                                                     op->ice_on ? op->ice_power_W : 0.0, dt);
-  v->state.ice_temperature_C = v->ice_state.temperature_C;
+  v->ice_state.temperature_C = t_next;
+  v->state.ice_temperature_C = t_next;
   return HEV_OK;
 }

@@ -67,6 +67,8 @@ struct hev_vehicle {
   int32_t drives;           /* drives of the cycle since the reset (lib/sim/run.c) */
   int32_t phases_per_drive; /* phase results per drive of the run's cycle; 0 for hev_step */
   struct hev_cycle *procedure_cycle; /* the last procedure's own cycle: its phase names are in the results */
+  int32_t integrator;       /* enum hev_integrator of the run */
+  struct hev__cvode *cvode; /* created by the first run that asks for CVODE */
 };
 
 /* Build from a validated spec; on failure err names the key. */

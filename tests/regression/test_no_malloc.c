@@ -62,13 +62,23 @@ static void runs_call_no_allocator(void **state) {
     hev_summary sum;
     memset(&sum, 0, sizeof sum);
     sum.struct_size = sizeof sum;
-    long before = g_calls;
-    assert_int_equal(hev_run(v, c, NULL, &sum, NULL, NULL), HEV_OK);
-    hev_step_input in = HEV_STEP_INPUT_INIT;
-    in.speed_mps = 20.0;
-    assert_int_equal(hev_step(v, &in, NULL), HEV_OK);
-    long during = g_calls - before;
-    if (during != 0) fail_msg("%s: %ld allocator calls while running", presets[i], during);
+    /* each integrator this build has; CVODE's workspace is made by the
+     * first reset or run that asks for it, before the counting starts */
+    for (int32_t integ = HEV_INTEGRATOR_EXPLICIT; integ <= HEV_INTEGRATOR_CVODE; integ++) {
+      if (!hev_integrator_available(integ)) continue;
+      hev_run_options o = HEV_RUN_OPTIONS_INIT;
+      o.integrator = integ;
+      assert_int_equal(hev_vehicle_reset(v, &o), HEV_OK);
+      long before = g_calls;
+      assert_int_equal(hev_run(v, c, &o, &sum, NULL, NULL), HEV_OK);
+      hev_step_input in = HEV_STEP_INPUT_INIT;
+      in.speed_mps = 20.0;
+      assert_int_equal(hev_step(v, &in, NULL), HEV_OK);
+      long during = g_calls - before;
+      if (during != 0)
+        fail_msg("%s, integrator %d: %ld allocator calls while running", presets[i], (int)integ, during);
+      assert_int_equal(sum.integrator, integ);
+    }
     hev_vehicle_destroy(v);
     hev_spec_destroy(s);
   }

@@ -1,0 +1,84 @@
+/* The CVODE integrator over whole runs: on every preset over WLTC 3b it and
+ * the explicit step differ by less than 0.5 % CO2 (docs/model/integration.md);
+ * asking for it in a build without it is refused with a clear message.
+ * SPDX-License-Identifier: BSD-3-Clause */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "hevsim/hevsim.h"
+#include "support/contains.h"
+
+static void cvode_matches_explicit(void **state) {
+  (void)state;
+  if (!hev_integrator_available(HEV_INTEGRATOR_CVODE)) skip();
+  hev_context *ctx;
+  hev_cycle *c;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  assert_int_equal(hev_cycle_builtin(ctx, "wltc3b", &c), HEV_OK);
+  for (int32_t i = 0; i < hev_preset_count(); i++) {
+    const char *name = hev_preset_name(i);
+    hev_spec *s;
+    hev_vehicle *v;
+    assert_int_equal(hev_spec_from_preset(ctx, name, &s), HEV_OK);
+    assert_int_equal(hev_vehicle_create(ctx, s, &v), HEV_OK);
+    double co2[2], soc[2];
+    for (int32_t k = 0; k < 2; k++) {
+      hev_run_options o = HEV_RUN_OPTIONS_INIT;
+      o.integrator = k;
+      hev_summary sum = {0};
+      sum.struct_size = sizeof sum;
+      if (hev_run(v, c, &o, &sum, NULL, NULL)) fail_msg("%s: %s", name, hev_vehicle_error(v));
+      assert_int_equal(sum.integrator, k);
+      assert_true(fabs(sum.audit_residual_rel) < 1e-9); /* the audit closes with either */
+      co2[k] = sum.co2_g_per_km, soc[k] = sum.soc_end;
+    }
+    double rel = co2[1] / co2[0] - 1.0;
+    printf("  %-28s explicit %.3f cvode %.3f g/km (%+.4f %%), SoC end %.6f / %.6f\n", name, co2[0], co2[1],
+           100.0 * rel, soc[0], soc[1]);
+    if (!(fabs(rel) < 0.005)) fail_msg("%s: cvode and explicit differ by %.3f %%", name, 100.0 * rel);
+    hev_vehicle_destroy(v);
+    hev_spec_destroy(s);
+  }
+  hev_cycle_destroy(c);
+  hev_context_destroy(ctx);
+}
+
+static void refused_without_cvode(void **state) {
+  (void)state;
+  assert_int_equal(hev_integrator_available(HEV_INTEGRATOR_EXPLICIT), 1);
+  assert_int_equal(hev_integrator_available(7), 0);
+  hev_context *ctx;
+  hev_spec *s;
+  hev_vehicle *v;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  assert_int_equal(hev_spec_from_preset(ctx, "conventional", &s), HEV_OK);
+  assert_int_equal(hev_vehicle_create(ctx, s, &v), HEV_OK);
+  hev_run_options o = HEV_RUN_OPTIONS_INIT;
+  o.integrator = 7;
+  assert_int_equal(hev_vehicle_reset(v, &o), HEV_ERR_RANGE);
+  CONTAINS(hev_vehicle_error(v), "integrator: must be an enum hev_integrator (0 explicit, 1 cvode), got 7");
+  o.integrator = HEV_INTEGRATOR_CVODE;
+  if (hev_integrator_available(HEV_INTEGRATOR_CVODE)) {
+    assert_int_equal(hev_vehicle_reset(v, &o), HEV_OK);
+  } else {
+    assert_int_equal(hev_vehicle_reset(v, &o), HEV_ERR_UNSUPPORTED);
+    CONTAINS(hev_vehicle_error(v), "this build of the library has no CVODE");
+  }
+  hev_vehicle_destroy(v);
+  hev_spec_destroy(s);
+  hev_context_destroy(ctx);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(cvode_matches_explicit),
+      cmocka_unit_test(refused_without_cvode),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
