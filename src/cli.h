@@ -30,6 +30,7 @@ int cmd_presets(int argc, char **argv);
 int cmd_cycles(int argc, char **argv);
 int cmd_params(int argc, char **argv);
 int cmd_check(int argc, char **argv);
+int cmd_calibrate(int argc, char **argv);
 
 /* Diagnostics on stderr, "hevsim: ..." (diag.c). */
 void cli_error(const char *fmt, ...) CLI_PRINTF(1, 2);

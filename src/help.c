@@ -55,6 +55,25 @@ static const command_help helps[] = {
      "usage: hevsim check FILE...\n"
      "\n"
      "Validate vehicle files: print \"FILE: ok\", or the error on stderr.\n"},
+    {"calibrate",
+     "usage: hevsim calibrate ice FILE.csv [--preset NAME | --vehicle FILE] [--grid N|NxM]\n"
+     "                        [--smoothness X]\n"
+     "       hevsim calibrate battery FILE.csv [--preset NAME | --vehicle FILE] [--grid N]\n"
+     "                        [--initial-soc X] [--smoothness X]\n"
+     "\n"
+     "Fit the fuel map, or the battery's OCV and R0 curves, to measured samples and\n"
+     "print them as a vehicle-file fragment (docs/calibration.md); the fit's report\n"
+     "goes to stderr. FILE.csv has a header row naming its columns (others are ignored):\n"
+     "ice: speed_rpm, torque_Nm, fuel_g_per_s; battery: time_s, current_A (pack, > 0\n"
+     "discharging), voltage_V (pack) and optionally soc.\n"
+     "\n"
+     "  --preset NAME      the vehicle: its fuel (the unit check) or its pack (cells, capacity);\n"
+     "                     default conventional (ice), parallel-full-suv (battery)\n"
+     "  --vehicle FILE     the same from a vehicle file\n"
+     "  --grid N|NxM       ice: nodes along speed (x torque), 2..64 (default 10);\n"
+     "                     battery: SoC nodes, 2..101 (default 11)\n"
+     "  --initial-soc X    battery without a soc column: the SoC at the first sample\n"
+     "  --smoothness X     weight of the smoothness penalty (default 0.001)\n"},
     {"help",
      "usage: hevsim help [COMMAND]\n"
      "\n"
@@ -72,6 +91,7 @@ void cli_print_usage(FILE *out) {
         "  cycles     list the built-in driving cycles\n"
         "  params     list the vehicle parameters\n"
         "  check      validate vehicle files\n"
+        "  calibrate  fit the fuel map or the battery to measured samples\n"
         "  help CMD   show the help of a command\n"
         "\n"
         "  --version  print the version\n"

@@ -682,6 +682,75 @@ typedef struct hev_procedure_result {
 HEV_API int hev_procedure_run(hev_vehicle *vehicle, const hev_procedure_options *options,
                               hev_procedure_result *result);
 
+/* ----------------------------------------------------------- calibration */
+
+/** Options of the fuel-map fit (since 0.4.0; docs/calibration.md). */
+typedef struct hev_ice_fit_options {
+  uint32_t struct_size;
+  int32_t n_speed;   /**< grid nodes along speed, 2..64; 0: 10 */
+  int32_t n_torque;  /**< grid nodes along torque, 2..64; 0: 10 */
+  int32_t reserved;
+  double smoothness; /**< weight of the second-difference penalty per sample and node; <= 0: 0.001 */
+} hev_ice_fit_options;
+
+#define HEV_ICE_FIT_OPTIONS_INIT {sizeof(hev_ice_fit_options), 0, 0, 0, 0.0}
+
+/** How well a fit went (since 0.4.0). */
+typedef struct hev_fit_report {
+  uint32_t struct_size;
+  int32_t n_samples;        /**< samples fitted */
+  int32_t n_nodes;          /**< unknowns of the fit (grid nodes) */
+  int32_t n_empty_cells;    /**< grid cells without a sample: there the map is extrapolated by the penalty */
+  int32_t n_clamped;        /**< nodes whose fitted fuel rate was below 0 and was set to 0 */
+  int32_t reserved;
+  double rms_residual;      /**< root mean square of fitted minus measured, in the data's unit (g/s) */
+  double max_abs_residual;  /**< the largest |fitted - measured| */
+  double r_squared;         /**< 1 - residual sum of squares / total sum of squares */
+} hev_fit_report;
+
+/** Fit spec's fuel map (ice.fuel_map.speed_rpm, torque_Nm, fuel_g_per_s) to
+ * n measured samples of ICE speed, brake torque and fuel rate: regularised
+ * least squares on a uniform grid over the samples' range, solved with
+ * SuiteSparse KLU (docs/calibration.md). Sets the three keys on spec;
+ * options and report may be NULL. The message (hev_spec_error) names the
+ * sample, the value and the rule. HEV_OK, HEV_ERR_ARG, HEV_ERR_RANGE (a
+ * value not finite or negative, a brake efficiency no engine has: a unit
+ * mistake), HEV_ERR_INCONSISTENT (too few samples, no spread in speed or
+ * torque), HEV_ERR_NOMEM, HEV_ERR_UNSUPPORTED (a build without KLU),
+ * HEV_ERR_SIMULATION (the solve failed). */
+HEV_API int hev_calibrate_ice_map(hev_spec *spec, int64_t n, const double *speed_rpm, const double *torque_Nm,
+                                  const double *fuel_g_per_s, const hev_ice_fit_options *options,
+                                  hev_fit_report *report);
+
+/** Options of the battery fit (since 0.4.0; docs/calibration.md). */
+typedef struct hev_battery_fit_options {
+  uint32_t struct_size;
+  int32_t n_soc;       /**< SoC nodes of the fitted curves, 2..101; 0: 11 */
+  double initial_soc;  /**< without a measured SoC: the SoC at the first sample; < 0: battery.initial_soc */
+  double smoothness;   /**< weight of the second-difference penalty; <= 0: 0.001 */
+} hev_battery_fit_options;
+
+#define HEV_BATTERY_FIT_OPTIONS_INIT {sizeof(hev_battery_fit_options), 0, -1.0, 0.0}
+
+/** Fit spec's battery curves (battery.ocv.soc, battery.ocv.voltage_V,
+ * battery.r0.soc, battery.r0.discharge_ohm and, if any sample charges,
+ * battery.r0.charge_ohm; per cell, from the pack's cells_series,
+ * cells_parallel and r0_factor) to n measured samples of time, pack
+ * current (> 0 discharging) and pack terminal voltage. soc (may be NULL)
+ * gives each sample's SoC; without it the SoC is integrated by eq. 8 from
+ * options.initial_soc with the spec's capacity and coulombic efficiency.
+ * The model is the zero-order circuit V = OCV(SoC) - R0(SoC, direction) I
+ * (eqs. A7-A12), fitted by regularised least squares solved with KLU
+ * (docs/calibration.md). options and report may be NULL. The message
+ * (hev_spec_error) names the sample, the value and the rule. HEV_OK,
+ * HEV_ERR_ARG, HEV_ERR_RANGE, HEV_ERR_INCONSISTENT (too few samples, too
+ * little SoC span, no current excitation, an integrated SoC outside [0, 1]),
+ * HEV_ERR_NOMEM, HEV_ERR_UNSUPPORTED (a build without KLU),
+ * HEV_ERR_SIMULATION. */
+HEV_API int hev_calibrate_battery(hev_spec *spec, int64_t n, const double *time_s, const double *current_A,
+                                  const double *voltage_V, const double *soc, const hev_battery_fit_options *options,
+                                  hev_fit_report *report);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,0 +1,126 @@
+/* Public entry points of the calibration: argument checks, then
+ * lib/calibrate; the fitted values go into the spec's keys.
+ * SPDX-License-Identifier: BSD-3-Clause */
+#include <string.h>
+
+#include "calibrate/battery_fit.h"
+#include "calibrate/ice_map.h"
+#include "model/fuel.h"
+#include "spec/keys.h"
+#include "spec/spec.h"
+
+int hev_calibrate_ice_map(hev_spec *spec, int64_t n, const double *speed_rpm, const double *torque_Nm,
+                          const double *fuel_g_per_s, const hev_ice_fit_options *options, hev_fit_report *report) {
+  if (!spec) return HEV_ERR_ARG;
+  hev__err *err = &spec->err;
+  hev__err_clear(err);
+  if (!speed_rpm || !torque_Nm || !fuel_g_per_s)
+    return hev__fail(err, HEV_ERR_ARG, "hev_calibrate_ice_map: %s must not be NULL",
+                     !speed_rpm ? "speed_rpm" : !torque_Nm ? "torque_Nm" : "fuel_g_per_s");
+  if (n <= 0) return hev__fail(err, HEV_ERR_ARG, "hev_calibrate_ice_map: n must be > 0, got %lld", (long long)n);
+  if (options && hev__check_struct_size(options->struct_size, HEV__ICE_FIT_OPTIONS_V0_SIZE))
+    return hev__fail(err, HEV_ERR_ARG, "hev_ice_fit_options: struct_size %u is smaller than %zu", options->struct_size,
+                     (size_t)HEV__ICE_FIT_OPTIONS_V0_SIZE);
+  if (report && hev__check_struct_size(report->struct_size, HEV__FIT_REPORT_V0_SIZE))
+    return hev__fail(err, HEV_ERR_ARG, "hev_fit_report: struct_size %u is smaller than %zu", report->struct_size,
+                     (size_t)HEV__FIT_REPORT_V0_SIZE);
+  int32_t ns = options && options->n_speed ? options->n_speed : HEV__FIT_DEFAULT_NODES;
+  int32_t nt = options && options->n_torque ? options->n_torque : HEV__FIT_DEFAULT_NODES;
+  if (ns < 2 || ns > HEV__FIT_MAX_NODES || nt < 2 || nt > HEV__FIT_MAX_NODES)
+    return hev__fail(err, HEV_ERR_RANGE, "%s: must be within [2, %d], or 0 for %d, got %d",
+                     ns < 2 || ns > HEV__FIT_MAX_NODES ? "n_speed" : "n_torque", HEV__FIT_MAX_NODES,
+                     HEV__FIT_DEFAULT_NODES, (int)(ns < 2 || ns > HEV__FIT_MAX_NODES ? ns : nt));
+  if (options && options->reserved != 0)
+    return hev__fail(err, HEV_ERR_ARG, "reserved: must be 0 (HEV_ICE_FIT_OPTIONS_INIT), got %d", (int)options->reserved);
+  double smooth = options && options->smoothness > 0.0 ? options->smoothness : HEV__FIT_DEFAULT_SMOOTHNESS;
+  if (!(smooth < 1e6))
+    return hev__fail(err, HEV_ERR_RANGE, "smoothness: must be below 1e6, or <= 0 for %g, got %g",
+                     HEV__FIT_DEFAULT_SMOOTHNESS, options->smoothness);
+  const hev__fuel *fuel = hev__fuel_find(hev__spec_str(spec, HEV__K_FUEL));
+  if (!fuel) return hev__fail(err, HEV_ERR_INCONSISTENT, "fuel.type: no fuel data for the unit check");
+  hev__fitted_map map;
+  hev_fit_report r;
+  memset(&r, 0, sizeof r);
+  int st = hev__fit_ice_map(&spec->alloc, n, speed_rpm, torque_Nm, fuel_g_per_s, ns, nt, smooth, fuel->lhv_J_per_g,
+                            &map, &r, err);
+  if (st) return st;
+  /* all three keys or none: if one is refused, none is left set */
+  if ((st = hev_spec_set_array(spec, "ice.fuel_map.speed_rpm", map.speed_rpm, ns)) ||
+      (st = hev_spec_set_array(spec, "ice.fuel_map.torque_Nm", map.torque_Nm, nt)) ||
+      (st = hev_spec_set_array(spec, "ice.fuel_map.fuel_g_per_s", map.fuel_g_per_s, ns * nt))) {
+    hev_spec_unset(spec, "ice.fuel_map.speed_rpm");
+    hev_spec_unset(spec, "ice.fuel_map.torque_Nm");
+    hev_spec_unset(spec, "ice.fuel_map.fuel_g_per_s");
+    hev__fitted_map_free(&spec->alloc, &map);
+    return st;
+  }
+  hev__fitted_map_free(&spec->alloc, &map);
+  if (report) {
+    r.struct_size = report->struct_size;
+    memcpy(report, &r, report->struct_size < sizeof r ? report->struct_size : sizeof r);
+  }
+  return HEV_OK;
+}
+
+int hev_calibrate_battery(hev_spec *spec, int64_t n, const double *time_s, const double *current_A,
+                          const double *voltage_V, const double *soc, const hev_battery_fit_options *options,
+                          hev_fit_report *report) {
+  if (!spec) return HEV_ERR_ARG;
+  hev__err *err = &spec->err;
+  hev__err_clear(err);
+  if (!time_s || !current_A || !voltage_V)
+    return hev__fail(err, HEV_ERR_ARG, "hev_calibrate_battery: %s must not be NULL",
+                     !time_s ? "time_s" : !current_A ? "current_A" : "voltage_V");
+  if (n <= 0) return hev__fail(err, HEV_ERR_ARG, "hev_calibrate_battery: n must be > 0, got %lld", (long long)n);
+  if (options && hev__check_struct_size(options->struct_size, HEV__BATTERY_FIT_OPTIONS_V0_SIZE))
+    return hev__fail(err, HEV_ERR_ARG, "hev_battery_fit_options: struct_size %u is smaller than %zu",
+                     options->struct_size, (size_t)HEV__BATTERY_FIT_OPTIONS_V0_SIZE);
+  if (report && hev__check_struct_size(report->struct_size, HEV__FIT_REPORT_V0_SIZE))
+    return hev__fail(err, HEV_ERR_ARG, "hev_fit_report: struct_size %u is smaller than %zu", report->struct_size,
+                     (size_t)HEV__FIT_REPORT_V0_SIZE);
+  int32_t ns = options && options->n_soc ? options->n_soc : HEV__BFIT_DEFAULT_NODES;
+  if (ns < 2 || ns > HEV__BFIT_MAX_NODES)
+    return hev__fail(err, HEV_ERR_RANGE, "n_soc: must be within [2, %d], or 0 for %d, got %d", HEV__BFIT_MAX_NODES,
+                     HEV__BFIT_DEFAULT_NODES, (int)ns);
+  double soc0 = options && options->initial_soc >= 0.0 ? options->initial_soc : hev__spec_num(spec, HEV__K_BAT_SOC0);
+  if (!soc && !(soc0 >= 0.0 && soc0 <= 1.0))
+    return hev__fail(err, HEV_ERR_RANGE, "initial_soc: must be within [0, 1], got %g", soc0);
+  double smooth = options && options->smoothness > 0.0 ? options->smoothness : HEV__FIT_DEFAULT_SMOOTHNESS;
+  double n_s = hev__spec_num(spec, HEV__K_BAT_SERIES), n_p = hev__spec_num(spec, HEV__K_BAT_PARALLEL);
+  double q_As = n_p * hev__spec_num(spec, HEV__K_BAT_CELL_AH) * 3600.0;
+  double r_factor = hev__spec_num(spec, HEV__K_BAT_R0_FACTOR);
+  hev__fitted_battery b;
+  hev_fit_report r;
+  memset(&r, 0, sizeof r);
+  int st = hev__fit_battery(&spec->alloc, n, time_s, current_A, voltage_V, soc, soc0, q_As,
+                            hev__spec_num(spec, HEV__K_BAT_COULOMB), ns, smooth, &b, &r, err);
+  if (st) return st;
+  /* the keys hold cell values: pack OCV / n_s, pack R0 n_p / (n_s r0_factor) */
+  for (int32_t j = 0; j < ns; j++) {
+    b.ocv_V[j] /= n_s;
+    b.r0_dis_ohm[j] *= n_p / (n_s * r_factor);
+    b.r0_chg_ohm[j] *= n_p / (n_s * r_factor);
+  }
+  static const char *const keys[5] = {"battery.ocv.soc", "battery.ocv.voltage_V", "battery.r0.soc",
+                                      "battery.r0.discharge_ohm", "battery.r0.charge_ohm"};
+  const double *vals[5] = {b.soc, b.ocv_V, b.soc, b.r0_dis_ohm, b.r0_chg_ohm};
+  for (int k = 0; k < 5 && !st; k++) {
+    if (k == 4 && b.n_charge_samples == 0) { /* nothing decided it: charging uses the discharge R0 */
+      hev_spec_unset(spec, keys[4]);
+      break;
+    }
+    st = hev_spec_set_array(spec, keys[k], vals[k], ns);
+  }
+  if (st) { /* all or none; the refusal's message is kept */
+    hev__err refused = *err;
+    for (int k = 0; k < 5; k++) hev_spec_unset(spec, keys[k]);
+    *err = refused;
+  }
+  hev__fitted_battery_free(&spec->alloc, &b);
+  if (st) return st;
+  if (report) {
+    r.struct_size = report->struct_size;
+    memcpy(report, &r, report->struct_size < sizeof r ? report->struct_size : sizeof r);
+  }
+  return HEV_OK;
+}

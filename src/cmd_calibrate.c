@@ -1,0 +1,292 @@
+/* hevsim calibrate ice|battery FILE.csv: fit the fuel map
+ * (hev_calibrate_ice_map) or the battery's curves (hev_calibrate_battery)
+ * to measured samples and print them as a vehicle-file fragment. The CSV is
+ * read with libcsv: a header row naming the columns (others are ignored),
+ * then one sample a row.
+ * SPDX-License-Identifier: BSD-3-Clause */
+#include <csv.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+#define MAX_COLS 4
+
+/* The columns a fit reads: the first n_required must be there. */
+typedef struct columns {
+  int n, n_required;
+  const char *names[MAX_COLS];
+  const char *needs; /* for the message: "speed_rpm, torque_Nm, fuel_g_per_s" */
+} columns;
+
+static const columns k_ice = {3, 3, {"speed_rpm", "torque_Nm", "fuel_g_per_s"}, "speed_rpm, torque_Nm, fuel_g_per_s"};
+static const columns k_battery = {4, 3, {"time_s", "current_A", "voltage_V", "soc"}, "time_s, current_A, voltage_V"};
+
+typedef struct table {
+  const char *path;
+  const columns *cols;
+  long line;        /* current line, 1-based */
+  int field;        /* field of the current row */
+  int col[MAX_COLS]; /* field index of each wanted column, -1 if absent */
+  int header_done;
+  int failed;       /* a message was reported */
+  double row[MAX_COLS];
+  int got;          /* wanted fields seen in this row */
+  int present;      /* columns the header has */
+  double *v[MAX_COLS];
+  long n, cap;
+} table;
+
+static void fail(table *t, const char *fmt, ...) CLI_PRINTF(2, 3);
+static void fail(table *t, const char *fmt, ...) {
+  if (t->failed) return;
+  t->failed = 1;
+  char msg[512];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  cli_error("%s: line %ld: %s", t->path, t->line, msg);
+}
+
+static void on_field(void *s, size_t len, void *data) {
+  table *t = data;
+  char text[128];
+  if (len >= sizeof text) len = sizeof text - 1;
+  memcpy(text, s, len);
+  text[len] = '\0';
+  if (!t->header_done) {
+    for (int c = 0; c < t->cols->n; c++)
+      if (strcmp(text, t->cols->names[c]) == 0) t->col[c] = t->field;
+  } else {
+    for (int c = 0; c < t->cols->n; c++)
+      if (t->col[c] == t->field) {
+        char *end;
+        errno = 0;
+        double x = strtod(text, &end);
+        if (end == text || *end != '\0' || errno == ERANGE || !isfinite(x))
+          fail(t, "%s: '%s' is not a finite number", t->cols->names[c], text);
+        t->row[c] = x;
+        t->got++;
+      }
+  }
+  t->field++;
+}
+
+static void on_row(int ch, void *data) {
+  (void)ch;
+  table *t = data;
+  if (!t->header_done) {
+    t->header_done = 1;
+    for (int c = 0; c < t->cols->n; c++) {
+      if (t->col[c] >= 0) t->present++;
+      else if (c < t->cols->n_required)
+        fail(t, "the header has no column %s (it needs %s)", t->cols->names[c], t->cols->needs);
+    }
+  } else if (!t->failed) {
+    if (t->got != t->present) {
+      fail(t, "a short row (it needs a value in each of its %d columns: %s)", t->present, t->cols->needs);
+    } else {
+      if (t->n == t->cap) {
+        long cap = t->cap ? 2 * t->cap : 1024;
+        for (int c = 0; c < t->cols->n; c++) {
+          double *p = realloc(t->v[c], sizeof(double) * (size_t)cap);
+          if (!p) {
+            fail(t, "out of memory");
+            return;
+          }
+          t->v[c] = p;
+        }
+        t->cap = cap;
+      }
+      for (int c = 0; c < t->cols->n; c++) t->v[c][t->n] = t->row[c];
+      t->n++;
+    }
+  }
+  t->line++;
+  t->field = 0;
+  t->got = 0;
+}
+
+/* Read the samples; 0, or an exit code after reporting. */
+static int read_table(const char *path, const columns *cols, table *t) {
+  memset(t, 0, sizeof *t);
+  t->path = path;
+  t->cols = cols;
+  t->line = 1;
+  for (int c = 0; c < MAX_COLS; c++) t->col[c] = -1;
+  FILE *f = fopen(path, "rb");
+  if (!f) {
+    cli_error("%s: cannot open: %s", path, strerror(errno));
+    return CLI_INPUT;
+  }
+  struct csv_parser p;
+  if (csv_init(&p, CSV_APPEND_NULL) != 0) {
+    fclose(f);
+    cli_error("out of memory");
+    return CLI_INTERNAL;
+  }
+  char buf[65536];
+  size_t got;
+  while (!t->failed && (got = fread(buf, 1, sizeof buf, f)) > 0)
+    if (csv_parse(&p, buf, got, on_field, on_row, t) != got) {
+      fail(t, "malformed CSV: %s", csv_strerror(csv_error(&p)));
+      break;
+    }
+  if (!t->failed) csv_fini(&p, on_field, on_row, t);
+  csv_free(&p);
+  fclose(f);
+  if (!t->failed && !t->header_done) fail(t, "the file is empty");
+  if (!t->failed && t->n == 0) fail(t, "no samples after the header");
+  return t->failed ? CLI_INPUT : CLI_OK;
+}
+
+static void json_array(FILE *out, const double *x, int32_t n) {
+  fputc('[', out);
+  for (int32_t i = 0; i < n; i++) {
+    if (i) fputs(", ", out);
+    json_number(out, x[i]);
+  }
+  fputc(']', out);
+}
+
+static void print_ice(const hev_spec *spec, const hev_fit_report *r) {
+  const double *ws, *ts, *fs;
+  int32_t nw, nt, nf;
+  hev_spec_get_array(spec, "ice.fuel_map.speed_rpm", &ws, &nw);
+  hev_spec_get_array(spec, "ice.fuel_map.torque_Nm", &ts, &nt);
+  hev_spec_get_array(spec, "ice.fuel_map.fuel_g_per_s", &fs, &nf);
+  fputs("{\n  \"ice\": {\n    \"fuel_map\": {\n      \"speed_rpm\": ", stdout);
+  json_array(stdout, ws, nw);
+  fputs(",\n      \"torque_Nm\": ", stdout);
+  json_array(stdout, ts, nt);
+  fputs(",\n      \"fuel_g_per_s\": ", stdout);
+  json_array(stdout, fs, nf);
+  fputs("\n    }\n  }\n}\n", stdout);
+  fprintf(stderr,
+          "hevsim: fit: %d samples, %d x %d nodes, rms residual %.4g g/s, largest %.4g g/s, R^2 %.6f, %d of %d cells "
+          "without samples (extrapolated), %d nodes below 0 set to 0\n",
+          (int)r->n_samples, (int)nw, (int)nt, r->rms_residual, r->max_abs_residual, r->r_squared,
+          (int)r->n_empty_cells, (int)((nw - 1) * (nt - 1)), (int)r->n_clamped);
+}
+
+static void print_battery(const hev_spec *spec, const hev_fit_report *r) {
+  static const char *const keys[5] = {"battery.ocv.soc", "battery.ocv.voltage_V", "battery.r0.soc",
+                                      "battery.r0.discharge_ohm", "battery.r0.charge_ohm"};
+  static const char *const names[5] = {"soc", "voltage_V", "soc", "discharge_ohm", "charge_ohm"};
+  fputs("{\n  \"battery\": {", stdout);
+  for (int k = 0; k < 5; k++) {
+    const double *x;
+    int32_t n = 0;
+    if (hev_spec_get_array(spec, keys[k], &x, &n) != HEV_OK || n == 0) continue; /* no charge samples: none */
+    if (k == 0 || k == 2) fprintf(stdout, "%s\n    \"%s\": {", k ? "\n    }," : "", k ? "r0" : "ocv");
+    fprintf(stdout, "%s\n      \"%s\": ", k == 0 || k == 2 ? "" : ",", names[k]);
+    json_array(stdout, x, n);
+  }
+  fputs("\n    }\n  }\n}\n", stdout);
+  fprintf(stderr,
+          "hevsim: fit: %d samples, %d unknowns, rms residual %.4g V, largest %.4g V, R^2 %.6f, %d of %d SoC cells "
+          "without samples (extrapolated), %d nodes set to the nearest allowed value\n",
+          (int)r->n_samples, (int)r->n_nodes, r->rms_residual, r->max_abs_residual, r->r_squared,
+          (int)r->n_empty_cells, (int)(r->n_nodes / 3 - 1), (int)r->n_clamped);
+}
+
+int cmd_calibrate(int argc, char **argv) {
+  const char *what = NULL, *file = NULL, *preset = NULL, *vehicle = NULL, *grid = NULL, *smooth = NULL, *soc0 = NULL;
+  for (int i = 1; i < argc; i++) {
+    const char *v = NULL;
+    int r;
+    if (cli_is_help(argv[i])) {
+      cli_help("calibrate", stdout);
+      return CLI_OK;
+    }
+    if ((r = cli_opt_value(argc, argv, &i, "calibrate", "--preset", &v)) != 0) {
+      if (r < 0) return CLI_USAGE;
+      preset = v;
+    } else if ((r = cli_opt_value(argc, argv, &i, "calibrate", "--vehicle", &v)) != 0) {
+      if (r < 0) return CLI_USAGE;
+      vehicle = v;
+    } else if ((r = cli_opt_value(argc, argv, &i, "calibrate", "--grid", &v)) != 0) {
+      if (r < 0) return CLI_USAGE;
+      grid = v;
+    } else if ((r = cli_opt_value(argc, argv, &i, "calibrate", "--smoothness", &v)) != 0) {
+      if (r < 0) return CLI_USAGE;
+      smooth = v;
+    } else if ((r = cli_opt_value(argc, argv, &i, "calibrate", "--initial-soc", &v)) != 0) {
+      if (r < 0) return CLI_USAGE;
+      soc0 = v;
+    } else if (argv[i][0] == '-' && argv[i][1]) {
+      return cli_usage_error("calibrate", "unknown option '%s'", argv[i]);
+    } else if (!what) {
+      what = argv[i];
+    } else if (!file) {
+      file = argv[i];
+    } else {
+      return cli_usage_error("calibrate", "unexpected argument '%s'", argv[i]);
+    }
+  }
+  int battery = what && strcmp(what, "battery") == 0;
+  if (!what || (!battery && strcmp(what, "ice") != 0))
+    return cli_usage_error("calibrate", "what to calibrate: 'ice' (the fuel map) or 'battery' (OCV and R0), got '%s'",
+                           what ? what : "");
+  if (!file) return cli_usage_error("calibrate", "the samples' CSV file is missing");
+  if (preset && vehicle) return cli_usage_error("calibrate", "--preset and --vehicle exclude each other");
+  hev_ice_fit_options o = HEV_ICE_FIT_OPTIONS_INIT;
+  hev_battery_fit_options bo = HEV_BATTERY_FIT_OPTIONS_INIT;
+  if (grid) {
+    char *end;
+    long n = strtol(grid, &end, 10), m = n;
+    if (!battery && *end == 'x') m = strtol(end + 1, &end, 10);
+    long top = battery ? 101 : 64;
+    if (end == grid || *end != '\0' || n < 2 || n > top || m < 2 || m > top)
+      return cli_usage_error("calibrate", battery ? "--grid needs N SoC nodes, 2..101, got '%s'"
+                                                  : "--grid needs N or NxM nodes, each 2..64, got '%s'",
+                             grid);
+    o.n_speed = (int32_t)n, o.n_torque = (int32_t)m, bo.n_soc = (int32_t)n;
+  }
+  if (smooth) {
+    char *end;
+    o.smoothness = bo.smoothness = strtod(smooth, &end);
+    if (end == smooth || *end != '\0' || !(o.smoothness > 0.0))
+      return cli_usage_error("calibrate", "--smoothness needs a number > 0, got '%s'", smooth);
+  }
+  if (soc0) {
+    char *end;
+    bo.initial_soc = strtod(soc0, &end);
+    if (!battery || end == soc0 || *end != '\0' || !(bo.initial_soc >= 0.0 && bo.initial_soc <= 1.0))
+      return cli_usage_error("calibrate", "--initial-soc needs a number within [0, 1] (battery only), got '%s'", soc0);
+  }
+  table t;
+  int rc = read_table(file, battery ? &k_battery : &k_ice, &t);
+  hev_context *ctx = NULL;
+  hev_spec *spec = NULL;
+  if (rc) goto done;
+  if (hev_context_create(NULL, &ctx) != HEV_OK) {
+    rc = cli_report(HEV_ERR_NOMEM, NULL, NULL);
+    goto done;
+  }
+  int st = vehicle ? hev_spec_from_file(ctx, vehicle, &spec)
+                   : hev_spec_from_preset(ctx, preset ? preset : battery ? "parallel-full-suv" : "conventional", &spec);
+  if (st) {
+    rc = cli_report(st, hev_last_error(ctx), vehicle);
+    goto done;
+  }
+  hev_fit_report r = {0};
+  r.struct_size = sizeof r;
+  st = battery ? hev_calibrate_battery(spec, t.n, t.v[0], t.v[1], t.v[2], t.col[3] >= 0 ? t.v[3] : NULL, &bo, &r)
+               : hev_calibrate_ice_map(spec, t.n, t.v[0], t.v[1], t.v[2], &o, &r);
+  if (st) {
+    rc = cli_report(st, hev_spec_error(spec), file);
+    goto done;
+  }
+  battery ? print_battery(spec, &r) : print_ice(spec, &r);
+done:
+  for (int c = 0; c < MAX_COLS; c++) free(t.v[c]);
+  hev_spec_destroy(spec);
+  hev_context_destroy(ctx);
+  return rc;
+}

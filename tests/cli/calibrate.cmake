@@ -1,0 +1,53 @@
+# hevsim calibrate ice FILE.csv: a vehicle-file fragment with the fitted map on
+# stdout that `hevsim check` accepts once merged into a vehicle file, the
+# report on stderr, and the refusals.
+include(${CMAKE_CURRENT_LIST_DIR}/helpers/cli_common.cmake)
+
+hev_exec(c 0 calibrate ice "${FIX}/ice_samples.csv" --grid 8x6)
+string(JSON n_w LENGTH "${c_out}" ice fuel_map speed_rpm)
+string(JSON n_t LENGTH "${c_out}" ice fuel_map torque_Nm)
+string(JSON n_f LENGTH "${c_out}" ice fuel_map fuel_g_per_s)
+if(NOT n_w EQUAL 8 OR NOT n_t EQUAL 6 OR NOT n_f EQUAL 48)
+  message(SEND_ERROR "calibrate --grid 8x6: axes ${n_w} x ${n_t}, ${n_f} values")
+endif()
+hev_matches("calibrate report" "${c_err}" "^hevsim: fit: 300 samples, 8 x 6 nodes, rms residual [0-9.e+-]+ g/s")
+
+# The fragment in a vehicle file: valid, and it runs.
+file(READ "${FIX}/vehicle_ok.json" veh)
+string(JSON map GET "${c_out}" ice fuel_map)
+string(JSON veh SET "${veh}" ice "{}")
+string(JSON veh SET "${veh}" ice fuel_map "${map}")
+file(WRITE "${HEV_WORK}/calibrated.json" "${veh}")
+hev_exec(k 0 check calibrated.json)
+hev_exec(r 0 run --vehicle calibrated.json --json)
+
+hev_exec(m 3 calibrate ice "${HEV_WORK}/missing.csv")
+hev_contains("calibrate missing file" "${m_err}" "missing.csv" "cannot open")
+file(WRITE "${HEV_WORK}/no_fuel.csv" "speed_rpm,torque_Nm\n1000,50\n")
+hev_exec(h 3 calibrate ice no_fuel.csv)
+hev_contains("calibrate header" "${h_err}" "no_fuel.csv: line 1: the header has no column fuel_g_per_s")
+file(WRITE "${HEV_WORK}/bad_number.csv" "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\n1200,abc,1.3\n")
+hev_exec(b 3 calibrate ice bad_number.csv)
+hev_contains("calibrate bad number" "${b_err}" "bad_number.csv: line 3: torque_Nm: 'abc' is not a finite number")
+file(WRITE "${HEV_WORK}/few.csv" "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\n2000,80,2.0\n")
+hev_exec(f 3 calibrate ice few.csv)
+hev_contains("calibrate too few" "${f_err}" "2 samples are too few for a 10 x 10 grid")
+hev_exec(u 2 calibrate motor x.csv)
+hev_contains("calibrate unknown" "${u_err}" "what to calibrate: 'ice' (the fuel map) or 'battery'")
+hev_exec(g 2 calibrate ice "${FIX}/ice_samples.csv" --grid 1)
+hev_contains("calibrate grid" "${g_err}" "--grid needs N or NxM nodes, each 2..64, got '1'")
+
+# hevsim calibrate battery FILE.csv: the OCV and R0 curves, per cell.
+hev_exec(bt 0 calibrate battery "${FIX}/battery_samples.csv" --grid 5)
+string(JSON n_s LENGTH "${bt_out}" battery ocv soc)
+string(JSON n_v LENGTH "${bt_out}" battery ocv voltage_V)
+string(JSON n_r LENGTH "${bt_out}" battery r0 discharge_ohm)
+if(NOT n_s EQUAL 5 OR NOT n_v EQUAL 5 OR NOT n_r EQUAL 5)
+  message(SEND_ERROR "calibrate battery --grid 5: ${n_s} SoC nodes, ${n_v} voltages, ${n_r} resistances")
+endif()
+hev_matches("calibrate battery report" "${bt_err}" "^hevsim: fit: 899 samples, 15 unknowns, rms residual [0-9.e+-]+ V")
+file(WRITE "${HEV_WORK}/no_voltage.csv" "time_s,current_A\n0,1\n")
+hev_exec(bv 3 calibrate battery no_voltage.csv)
+hev_contains("calibrate battery header" "${bv_err}" "the header has no column voltage_V (it needs time_s, current_A, voltage_V)")
+hev_exec(bs 2 calibrate ice "${FIX}/ice_samples.csv" --initial-soc 0.5)
+hev_contains("calibrate ice --initial-soc" "${bs_err}" "--initial-soc needs a number within [0, 1] (battery only)")
