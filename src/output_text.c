@@ -85,6 +85,8 @@ void write_procedure_text(FILE *out, const hev_procedure_result *r, const hev_ph
     if (!r->cd_break_off_reached) line_text(out, "break-off", "not reached within max_cd_cycles");
   }
   line(out, "CS CO2 uncorrected", r->cs_co2_g_per_km, 2, "g/km");
+  if (r->cs_hot_co2_g_per_km != r->cs_co2_g_per_km)
+    line(out, "CS CO2 hot start", r->cs_hot_co2_g_per_km, 2, "g/km (the cold start costs the difference)");
   line(out, "CS battery dE", r->cs_delta_e_reess_Wh, 1, "Wh");
   line(out, "RCB criterion", r->rcb_criterion_percent, 3, "% of fuel energy");
   line(out, "RCB threshold", r->rcb_threshold_percent, 2, "%");

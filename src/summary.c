@@ -132,6 +132,7 @@ static const summary_field procedure[] = {
     PR_DBL(uf_sum, ""),
     PR_DBL(co2_cd_g_per_km, "g/km"),
     PR_DBL(co2_cs_g_per_km, "g/km"),
+    PR_DBL(cs_hot_co2_g_per_km, "g/km"),
     PR_DBL(co2_weighted_g_per_km, "g/km"),
     PR_DBL(fuel_weighted_l_per_100km, "l/100km"),
     PR_DBL(ec_cd_Wh_per_km, "Wh/km"),

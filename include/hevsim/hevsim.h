@@ -672,6 +672,8 @@ typedef struct hev_procedure_result {
   double ec_cd_Wh_per_km;        /**< UF-weighted mean battery energy per km over the depleting phases */
   double ec_weighted_Wh_per_km;  /**< sum UF_j EC_j (battery energy: no charger losses) */
   double co2_cs_g_per_km;        /**< CO2_CS of the weighting: the charge-sustaining test's wltp headline */
+  double cs_hot_co2_g_per_km;    /**< the charge-sustaining test again from a warm ICE (uncorrected): the cold
+                                      start's extra is cs_co2_g_per_km minus this */
 } hev_procedure_result;
 
 /** Run a test procedure on vehicle and fill result (docs/procedures.md).

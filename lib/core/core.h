@@ -82,7 +82,7 @@ int hev__check_struct_size(uint32_t struct_size, size_t minimum);
 #define HEV__MAX_REPEAT 1000
 #define HEV__PHASE_RESULT_V0_SIZE (offsetof(hev_phase_result, wheel_energy_pos_kWh) + sizeof(double))
 #define HEV__PROCEDURE_OPTIONS_V0_SIZE (offsetof(hev_procedure_options, phase_capacity) + sizeof(int64_t))
-#define HEV__PROCEDURE_RESULT_V0_SIZE (offsetof(hev_procedure_result, co2_cs_g_per_km) + sizeof(double))
+#define HEV__PROCEDURE_RESULT_V0_SIZE (offsetof(hev_procedure_result, cs_hot_co2_g_per_km) + sizeof(double))
 #define HEV__ICE_FIT_OPTIONS_V0_SIZE (offsetof(hev_ice_fit_options, smoothness) + sizeof(double))
 #define HEV__BATTERY_FIT_OPTIONS_V0_SIZE (offsetof(hev_battery_fit_options, smoothness) + sizeof(double))
 #define HEV__FIT_REPORT_V0_SIZE (offsetof(hev_fit_report, r_squared) + sizeof(double))

@@ -153,6 +153,13 @@ static int charge_sustaining(const ctx *c, double initial_soc, const hev_procedu
   res->co2_rcb_regression_g_per_km = test.co2_g_per_km;
   res->co2_balanced_g_per_km = test.co2_g_per_km;
   res->balanced_s_const = test.s.s_const;
+  res->cs_hot_co2_g_per_km = test.co2_g_per_km;
+  if (start != HEV_ICE_START_HOT) { /* the same test from a warm ICE: what the cold start costs */
+    hev_run_options oh = base_options(c, HEV_ICE_START_HOT, initial_soc);
+    run_out hot;
+    if ((st = run(c, &oh, &hot))) return st;
+    res->cs_hot_co2_g_per_km = hot.co2_g_per_km;
+  }
   if (!v->pt.hybrid) { /* nothing to correct */
     *headline = test.co2_g_per_km;
     copy_phases(test.ph, n_ph, po);

@@ -229,6 +229,10 @@ static void wltp_headline(void **state) {
   assert_int_equal(r.n_phases, 4);
   assert_rel(r.rcb_criterion_percent, 100.0 * 0.0036 * fabs(r.cs_delta_e_reess_Wh) / r.cs_fuel_energy_MJ, 1e-12);
   assert_double_near(r.rcb_threshold_percent, 0.5, 0.0);
+  /* the cold start costs CO2: the same test from a warm ICE emits less */
+  assert_true(r.cs_hot_co2_g_per_km < r.cs_co2_g_per_km);
+  hev_procedure_result hw = run_procedure(&f, HEV_PROCEDURE_HWFET, NULL, 0);
+  assert_double_near(hw.cs_hot_co2_g_per_km, hw.cs_co2_g_per_km, 0.0); /* HWFET starts warm */
   assert_int_equal(r.rcb_applies, r.cs_delta_e_reess_Wh < 0.0 && r.rcb_criterion_percent > 0.5);
   assert_int_equal(r.rcb_regression_status, HEV_RCB_REGRESSION_OK);
   assert_true(r.rcb_runs >= 3);
