@@ -22,6 +22,7 @@ typedef struct run_args {
   const char *procedure; /* --procedure NAME */
   const char *ice_start; /* --ice-start cold|hot */
   const char *integrator; /* --integrator explicit|cvode */
+  const char *ambient; /* --ambient DEGC */
   const char **sets; /* --set texts in command-line order */
   int n_sets;
 } run_args;
@@ -69,6 +70,8 @@ static int parse_args(int argc, char **argv, run_args *a) {
       once = &a->ice_start;
     } else if ((r = cli_opt_value(argc, argv, &i, "run", name = "--integrator", &v)) != 0) {
       once = &a->integrator;
+    } else if ((r = cli_opt_value(argc, argv, &i, "run", name = "--ambient", &v)) != 0) {
+      once = &a->ambient;
     } else if ((r = cli_opt_value(argc, argv, &i, "run", "--set", &v)) != 0) {
       if (r > 0) {
         const char *eq = strchr(v, '=');
@@ -98,6 +101,8 @@ static int parse_args(int argc, char **argv, run_args *a) {
                                   "--initial-soc, --ice-start and --trace");
   if (a->integrator && strcmp(a->integrator, "explicit") != 0 && strcmp(a->integrator, "cvode") != 0)
     return cli_usage_error("run", "--integrator needs explicit or cvode, got '%s'", a->integrator);
+  if (a->procedure && a->ambient)
+    return cli_usage_error("run", "--procedure runs at the vehicle's ambient_C: give it with --set ambient_C=...");
   if (a->procedure && a->integrator)
     return cli_usage_error("run", "--procedure runs with the explicit integrator: it excludes --integrator");
   if (a->ice_start && strcmp(a->ice_start, "cold") != 0 && strcmp(a->ice_start, "hot") != 0)
@@ -293,6 +298,16 @@ static int simulate(const run_args *a, hev_vehicle *veh, const hev_cycle *cycle,
   opts.charge_depleting = a->cd;
   if (a->ice_start) opts.ice_start = strcmp(a->ice_start, "hot") == 0 ? HEV_ICE_START_HOT : HEV_ICE_START_COLD;
   if (a->integrator && strcmp(a->integrator, "cvode") == 0) opts.integrator = HEV_INTEGRATOR_CVODE;
+  if (a->ambient) {
+    char *end;
+    opts.ambient_C = strtod(a->ambient, &end);
+    if (end == a->ambient || *end != '\0' || !isfinite(opts.ambient_C))
+      return cli_usage_error("run", "--ambient needs a temperature in degC, got '%s'", a->ambient);
+    if (opts.ambient_C < -273.15) {
+      cli_error("--ambient: below absolute zero, got %s", a->ambient);
+      return CLI_INPUT;
+    }
+  }
   if (a->repeat) {
     char *end;
     long n = strtol(a->repeat, &end, 10);

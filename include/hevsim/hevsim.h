@@ -476,9 +476,11 @@ typedef struct hev_run_options {
   int64_t phase_capacity;   /**< elements in phases; HEV_ERR_ARG if too few (hev_summary.n_phases tells) */
   int32_t integrator;       /**< enum hev_integrator of the SoC and ICE temperature within each step */
   int32_t reserved4;
+  double ambient_C;         /**< the run's ambient temperature, -40..60 degC; below -273.15 (INIT: -300): the
+                                 vehicle's ambient_C */
 } hev_run_options;
 
-#define HEV_RUN_OPTIONS_INIT {sizeof(hev_run_options), -1.0, 0, 0, 0, 0, 0.0, 0.0, 0, 1, 0, 0, 0.0, 0, 0, 0, 0}
+#define HEV_RUN_OPTIONS_INIT {sizeof(hev_run_options), -1.0, 0, 0, 0, 0, 0.0, 0.0, 0, 1, 0, 0, 0.0, 0, 0, 0, 0, -300.0}
 
 /** Results of a run. Every field is defined in docs/outputs.md. */
 typedef struct hev_summary {
@@ -548,6 +550,7 @@ typedef struct hev_summary {
   double ice_start_temperature_C; /**< the ICE temperature it started from */
   int32_t integrator;           /**< enum hev_integrator of the run */
   int32_t reserved5;
+  double ambient_C;             /**< the run's ambient temperature */
 } hev_summary;
 
 /** Per-step trace callback: return 0 to go on, non-zero to stop the run

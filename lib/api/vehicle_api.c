@@ -106,6 +106,13 @@ static int check_options(hev_vehicle *v, const hev_run_options *o) {
                      (int)o->integrator);
   if (HAS_FIELD(o, reserved4) && o->reserved4 != 0)
     return hev__fail(&v->err, HEV_ERR_ARG, "reserved4: must be 0 (HEV_RUN_OPTIONS_INIT), got %d", (int)o->reserved4);
+  if (HAS_FIELD(o, ambient_C) && o->ambient_C >= -273.15 && !(o->ambient_C >= -40.0 && o->ambient_C <= 60.0))
+    return hev__fail(&v->err, HEV_ERR_RANGE,
+                     "ambient_C: must be within [-40, 60] degC, or below -273.15 for the vehicle's, got %g",
+                     o->ambient_C);
+  if (HAS_FIELD(o, ambient_C) && o->ambient_C >= -273.15 && o->ambient_C > v->pt.thermal.thermostat_C)
+    return hev__fail(&v->err, HEV_ERR_INCONSISTENT, "ambient_C: %g is above ice.thermal.thermostat_C (%g)",
+                     o->ambient_C, v->pt.thermal.thermostat_C);
   if (HAS_FIELD(o, integrator) && o->integrator == HEV_INTEGRATOR_CVODE) {
     if (!hev__cvode_available())
       return hev__fail(&v->err, HEV_ERR_UNSUPPORTED,
@@ -143,6 +150,8 @@ static void apply_options(hev_vehicle *v, const hev_run_options *o) {
   double soc_default = v->charge_depleting ? v->pt.battery.soc_max : v->soc0_spec;
   v->soc0 = o && o->initial_soc >= 0.0 ? o->initial_soc : soc_default;
   v->s_const = o && HAS_FIELD(o, s_const) && o->s_const > 0.0 ? o->s_const : v->s_const_spec;
+  /* the run's ambient: the thermal model's (and so a cold start's) */
+  v->pt.thermal.ambient_C = o && HAS_FIELD(o, ambient_C) && o->ambient_C >= -273.15 ? o->ambient_C : v->ambient_spec_C;
   v->ice_start = o && HAS_FIELD(o, ice_start) ? o->ice_start : HEV_ICE_START_VEHICLE;
   v->integrator = o && HAS_FIELD(o, integrator) ? o->integrator : HEV_INTEGRATOR_EXPLICIT;
   v->ice_t0_C = ice_start_temperature(v, v->ice_start, o && HAS_FIELD(o, ice_temperature_C) ? o->ice_temperature_C : 0.0);

@@ -48,7 +48,7 @@ int hev__vehicle_build(struct hev_vehicle *v, const struct hev_spec *s, hev__err
   pt->thermal.eff_offset_C = hev__spec_num(s, HEV__K_ICE_EFF_OFFSET);
   pt->thermal.eff_min = hev__spec_num(s, HEV__K_ICE_EFF_MIN);
   pt->thermal.thermostat_C = hev__spec_num(s, HEV__K_ICE_THERMOSTAT);
-  pt->thermal.ambient_C = hev__spec_num(s, HEV__K_AMBIENT);
+  pt->thermal.ambient_C = v->ambient_spec_C = hev__spec_num(s, HEV__K_AMBIENT);
   pt->ice_t0_C = hev__spec_num(s, HEV__K_ICE_T0);
 
   hev__ice_params ip;

@@ -32,7 +32,7 @@ struct hev__cvode {
   SUNMatrix J;
   SUNLinearSolver ls;
   const hev__battery *battery; /* NULL: no SoC to integrate */
-  hev__ice_thermal thermal;
+  const hev__ice_thermal *thermal; /* the vehicle's: its ambient is the run's */
   hev__held held; /* of the step being integrated */
 };
 
@@ -41,7 +41,7 @@ int hev__cvode_available(void) { return 1; }
 /* The ICE's warm-up model (docs/model/control.md section 3): the heat
  * beyond the thermostat goes to the radiator. */
 static double thermal_rate(const hev__cvode *c, double T) {
-  const hev__ice_thermal *t = &c->thermal;
+  const hev__ice_thermal *t = c->thermal;
   double loss = c->held.fuel_power_W - c->held.brake_power_W;
   double heat = loss > 0.0 ? t->heat_fraction * loss : 0.0;
   double r = (heat - t->conductance_W_per_K * (T - t->ambient_C)) / t->heat_capacity_J_per_K;
@@ -87,7 +87,7 @@ static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *u
     double eta = op.current_A < 0.0 ? b->coulombic_efficiency : 1.0;
     j00 = -eta * di / b->capacity_As;
   }
-  const hev__ice_thermal *th = &c->thermal;
+  const hev__ice_thermal *th = c->thermal;
   double j11 = v[1] >= th->thermostat_C && thermal_rate(c, v[1] - 1e-9) > 0.0
                    ? 0.0
                    : -th->conductance_W_per_K / th->heat_capacity_J_per_K;
@@ -116,7 +116,7 @@ int hev__cvode_create(const hev__alloc *a, const hev__battery *battery, const he
   if (!c) return hev__fail(err, HEV_ERR_NOMEM, "out of memory for the CVODE integrator");
   c->alloc = *a;
   c->battery = battery;
-  c->thermal = *thermal;
+  c->thermal = thermal;
   int flag = SUNContext_Create(HEV_SUN_COMM_NULL, &c->ctx);
   if (!flag) c->y = N_VNew_Serial(2, c->ctx);
   if (!flag && c->y) {
@@ -162,7 +162,7 @@ int hev__cvode_step(hev__cvode *c, const hev__held *h, double dt_s, double *soc,
                      CVodeGetReturnFlagName(flag));
   if (c->battery) *soc = v[0];
   /* the thermostat holds: an overshoot within CVODE's tolerance is the radiator's */
-  *temperature_C = v[1] > c->thermal.thermostat_C ? c->thermal.thermostat_C : v[1];
+  *temperature_C = v[1] > c->thermal->thermostat_C ? c->thermal->thermostat_C : v[1];
   return HEV_OK;
 }
 

@@ -33,7 +33,8 @@ int hev__cvode_available(void);
  * SUNDIALS' own allocator: SUNDIALS has no allocator hook), stepped without
  * allocating. Its own struct comes from a; SUNDIALS' objects from malloc
  * (SUNDIALS has no allocator hook). battery may be NULL (a conventional
- * vehicle: the SoC stays). */
+ * vehicle: the SoC stays). battery and thermal are kept by pointer: they
+ * must outlive the workspace (the vehicle's do). */
 typedef struct hev__cvode hev__cvode;
 int hev__cvode_create(const hev__alloc *a, const hev__battery *battery, const hev__ice_thermal *thermal,
                       hev__cvode **out, hev__err *err);

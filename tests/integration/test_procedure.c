@@ -159,6 +159,20 @@ static void ice_start_options(void **state) {
   o.ice_temperature_C = thermostat + 1.0;
   assert_int_equal(hev_run(f.v, c, &o, &s, NULL, NULL), HEV_ERR_RANGE);
   CONTAINS(hev_vehicle_error(f.v), "ice_temperature_C: must be within [-40, 90] (ice.thermal.thermostat_C)");
+  /* the run's ambient: a colder cold start burns more; refused out of range */
+  o.ice_start = HEV_ICE_START_COLD;
+  o.ambient_C = -7.0;
+  assert_int_equal(hev_run(f.v, c, &o, &s, NULL, NULL), HEV_OK);
+  assert_double_near(s.ambient_C, -7.0, 0.0);
+  assert_double_near(s.ice_start_temperature_C, -7.0, 0.0);
+  assert_true(s.fuel_g > cold_fuel);
+  o.ambient_C = 70.0;
+  assert_int_equal(hev_run(f.v, c, &o, &s, NULL, NULL), HEV_ERR_RANGE);
+  CONTAINS(hev_vehicle_error(f.v), "ambient_C: must be within [-40, 60] degC, or below -273.15 for the vehicle's, got 70");
+  o.ambient_C = -300.0; /* the vehicle's again */
+  assert_int_equal(hev_run(f.v, c, &o, &s, NULL, NULL), HEV_OK);
+  assert_double_near(s.ambient_C, ambient, 0.0);
+  assert_double_near(s.fuel_g, cold_fuel, 0.0);
   o.ice_start = 7;
   assert_int_equal(hev_run(f.v, c, &o, &s, NULL, NULL), HEV_ERR_RANGE);
   CONTAINS(hev_vehicle_error(f.v), "ice_start: must be an enum hev_ice_start (0..3), got 7");
