@@ -56,7 +56,11 @@ static void fail(table *t, const char *fmt, ...) {
 static void on_field(void *s, size_t len, void *data) {
   table *t = data;
   char text[128];
-  if (len >= sizeof text) len = sizeof text - 1;
+  if (len >= sizeof text) {
+    fail(t, "field %d is %zu characters long: not a number this command reads (at most %zu)", t->field + 1, len,
+         sizeof text - 1);
+    len = 0;
+  }
   memcpy(text, s, len);
   text[len] = '\0';
   if (!t->header_done) {

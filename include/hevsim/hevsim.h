@@ -469,7 +469,8 @@ typedef struct hev_run_options {
   /* since 0.4.0 */
   int32_t ice_start;        /**< enum hev_ice_start: the ICE temperature at the start of the run */
   int32_t reserved3;
-  double ice_temperature_C; /**< with HEV_ICE_START_GIVEN: the ICE temperature at the start, -40..150 degC */
+  double ice_temperature_C; /**< with HEV_ICE_START_GIVEN: the ICE temperature at the start, -40 degC up to
+                                 ice.thermal.thermostat_C */
   hev_phase_result *phases; /**< optional caller buffer: one hev_phase_result per phase driven (a cycle without
                                  phases counts as one), in order; set phases[0].struct_size =
                                  sizeof(hev_phase_result) */

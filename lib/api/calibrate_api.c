@@ -44,17 +44,35 @@ int hev_calibrate_ice_map(hev_spec *spec, int64_t n, const double *speed_rpm, co
   int st = hev__fit_ice_map(&spec->alloc, n, speed_rpm, torque_Nm, fuel_g_per_s, ns, nt, smooth, fuel->lhv_J_per_g,
                             &map, &r, err);
   if (st) return st;
-  /* all three keys or none: if one is refused, none is left set */
-  if ((st = hev_spec_set_array(spec, "ice.fuel_map.speed_rpm", map.speed_rpm, ns)) ||
-      (st = hev_spec_set_array(spec, "ice.fuel_map.torque_Nm", map.torque_Nm, nt)) ||
-      (st = hev_spec_set_array(spec, "ice.fuel_map.fuel_g_per_s", map.fuel_g_per_s, ns * nt))) {
-    hev_spec_unset(spec, "ice.fuel_map.speed_rpm");
-    hev_spec_unset(spec, "ice.fuel_map.torque_Nm");
-    hev_spec_unset(spec, "ice.fuel_map.fuel_g_per_s");
-    hev__fitted_map_free(&spec->alloc, &map);
+  /* Checked against the keys' ranges before any is set, so that a refusal
+   * leaves the spec as it was (its map included). */
+  const struct {
+    int32_t id;
+    const double *x;
+    int32_t n;
+  } set[3] = {{HEV__K_ICE_MAP_SPEED, map.speed_rpm, ns},
+              {HEV__K_ICE_MAP_TORQUE, map.torque_Nm, nt},
+              {HEV__K_ICE_MAP_FUEL, map.fuel_g_per_s, ns * nt}};
+  for (int k = 0; k < 3; k++)
+    for (int32_t i = 0; i < set[k].n; i++) {
+      const hev__key *key = &hev__keys[set[k].id];
+      if (!(set[k].x[i] >= key->min && set[k].x[i] <= key->max)) { /* the message first: it quotes the fit */
+        st = hev__fail(err, HEV_ERR_RANGE,
+                       "the fitted %s[%d] = %g is outside the key's range [%g, %g]: are the samples in the units "
+                       "the columns name?",
+                       key->name, (int)i, set[k].x[i], key->min, key->max);
+        hev__fitted_map_free(&spec->alloc, &map);
+        return st;
+      }
+    }
+  for (int k = 0; k < 3 && !st; k++) st = hev__spec_set_arr(spec, set[k].id, set[k].x, set[k].n, err);
+  hev__fitted_map_free(&spec->alloc, &map);
+  if (st) { /* only out of memory is left: none of the three stays set, the message is kept */
+    hev__err refused = *err;
+    for (int k = 0; k < 3; k++) hev_spec_unset(spec, hev__keys[set[k].id].name);
+    *err = refused;
     return st;
   }
-  hev__fitted_map_free(&spec->alloc, &map);
   if (report) {
     r.struct_size = report->struct_size;
     memcpy(report, &r, report->struct_size < sizeof r ? report->struct_size : sizeof r);
@@ -104,12 +122,26 @@ int hev_calibrate_battery(hev_spec *spec, int64_t n, const double *time_s, const
   static const char *const keys[5] = {"battery.ocv.soc", "battery.ocv.voltage_V", "battery.r0.soc",
                                       "battery.r0.discharge_ohm", "battery.r0.charge_ohm"};
   const double *vals[5] = {b.soc, b.ocv_V, b.soc, b.r0_dis_ohm, b.r0_chg_ohm};
+  /* checked before any key is set: a refusal leaves the spec as it was */
+  for (int k = 0; k < 5; k++)
+    for (int32_t j = 0; j < ns; j++) {
+      const hev__key *key = &hev__keys[hev__key_find(keys[k])];
+      int ok = vals[k][j] >= key->min && vals[k][j] <= key->max && (k != 1 || vals[k][j] > 0.0);
+      if (!ok) { /* the message first: it quotes the fit, which is freed after */
+        st = hev__fail(err, HEV_ERR_RANGE,
+                       "the fitted %s[%d] = %g (per cell, at SoC %g) is outside the key's range%s [%g, %g]: are "
+                       "current and voltage the pack's, in A and V?",
+                       keys[k], (int)j, vals[k][j], b.soc[j], k == 1 ? " (and > 0)" : "", key->min, key->max);
+        hev__fitted_battery_free(&spec->alloc, &b);
+        return st;
+      }
+    }
   for (int k = 0; k < 5 && !st; k++) {
     if (k == 4 && b.n_charge_samples == 0) { /* nothing decided it: charging uses the discharge R0 */
       hev_spec_unset(spec, keys[4]);
       break;
     }
-    st = hev_spec_set_array(spec, keys[k], vals[k], ns);
+    st = hev__spec_set_arr(spec, hev__key_find(keys[k]), vals[k], ns, err);
   }
   if (st) { /* all or none; the refusal's message is kept */
     hev__err refused = *err;

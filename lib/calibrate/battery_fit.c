@@ -157,8 +157,8 @@ int hev__fit_battery(const hev__alloc *a, int64_t n, const double *time_s, const
   /* R0 must be > 0 and the OCV non-decreasing for the model: a node that
    * breaks either is set to the nearest allowed value and counted */
   for (int32_t j = 0; j < n_soc; j++) {
-    if (out->r0_dis_ohm[j] < 1e-9) out->r0_dis_ohm[j] = 1e-9, rep->n_clamped++;
-    if (out->r0_chg_ohm[j] < 1e-9) out->r0_chg_ohm[j] = 1e-9, rep->n_clamped++;
+    if (out->r0_dis_ohm[j] < HEV__BFIT_MIN_R0) out->r0_dis_ohm[j] = HEV__BFIT_MIN_R0, rep->n_clamped++;
+    if (out->r0_chg_ohm[j] < HEV__BFIT_MIN_R0) out->r0_chg_ohm[j] = HEV__BFIT_MIN_R0, rep->n_clamped++;
     if (j > 0 && out->ocv_V[j] < out->ocv_V[j - 1]) out->ocv_V[j] = out->ocv_V[j - 1], rep->n_clamped++;
   }
   double ss = 0.0, ss_tot = 0.0, mean = 0.0, max_abs = 0.0;

@@ -12,6 +12,9 @@
 
 #define HEV__BFIT_DEFAULT_NODES 11
 #define HEV__BFIT_MAX_NODES 101
+/* Least pack R0 a fitted node takes (ohm): a thousand times the model's
+ * least, so that the cell value and back stays above it. */
+#define HEV__BFIT_MIN_R0 1e-6
 
 typedef struct hev__fitted_battery {
   int32_t n_soc;

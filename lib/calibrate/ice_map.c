@@ -117,7 +117,7 @@ int hev__fit_ice_map(const hev__alloc *a, int64_t n, const double *w, const doub
   /* the smoothness penalty: second differences along speed and along torque,
    * weighted by the samples per node so that it does not fade with more data */
   double lambda = smoothness * (double)n / (double)nn;
-  static const double d2[3] = {1.0, -2.0, 1.0};
+  static const double d2[3] = {1.0, -2.0, 1.0}, d1[2] = {1.0, -1.0};
   for (int32_t i = 0; i < ns; i++)
     for (int32_t j = 0; j < nt; j++) {
       if (i > 0 && i < ns - 1) {
@@ -127,6 +127,18 @@ int hev__fit_ice_map(const hev__alloc *a, int64_t n, const double *w, const doub
       if (j > 0 && j < nt - 1) {
         int32_t node[3] = {i * nt + j - 1, i * nt + j, i * nt + j + 1};
         hev__normal_row(&m, node, d2, 3, 0.0, lambda);
+      }
+      /* Second differences leave a map bilinear in the whole grid free; samples
+       * on one line (an operating line) then fix only part of it. A first
+       * difference of a weight too small to move a fitted node decides the
+       * rest: the map is extended flat from the data. */
+      if (i + 1 < ns) {
+        int32_t node[2] = {i * nt + j, (i + 1) * nt + j};
+        hev__normal_row(&m, node, d1, 2, 0.0, HEV__FIT_FLAT_WEIGHT * lambda);
+      }
+      if (j + 1 < nt) {
+        int32_t node[2] = {i * nt + j, i * nt + j + 1};
+        hev__normal_row(&m, node, d1, 2, 0.0, HEV__FIT_FLAT_WEIGHT * lambda);
       }
     }
   /* KLU: the normal equations are symmetric positive definite once the

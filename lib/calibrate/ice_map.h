@@ -12,6 +12,9 @@
 #define HEV__FIT_DEFAULT_NODES 10
 #define HEV__FIT_MAX_NODES 64
 #define HEV__FIT_DEFAULT_SMOOTHNESS 1e-3
+/* Weight of the first differences, relative to the smoothness penalty:
+ * they only decide what neither the data nor the second differences do. */
+#define HEV__FIT_FLAT_WEIGHT 1e-8
 /* A sample whose brake power is this share of its fuel power or more is a
  * unit mistake, not an engine (no ICE converts half its fuel into work). */
 #define HEV__FIT_MAX_EFFICIENCY 0.55

@@ -55,12 +55,16 @@ int hev__normal_solve(hev__normal *m, hev__err *err) {
   klu_defaults(&common);
   klu_symbolic *sym = klu_analyze(m->n, m->Ap, m->Ai, &common);
   klu_numeric *num = sym ? klu_factor(m->Ap, m->Ai, m->Ax, sym, &common) : NULL;
-  int solved = num && klu_solve(sym, num, m->n, 1, m->rhs, &common);
+  /* a reciprocal condition this small means some unknown is not fixed by
+   * the data and the penalties together: refused rather than guessed */
+  int regular = num && klu_rcond(sym, num, &common) && common.rcond > 1e-15;
+  int solved = regular && klu_solve(sym, num, m->n, 1, m->rhs, &common);
   if (num) klu_free_numeric(&num, &common);
   if (sym) klu_free_symbolic(&sym, &common);
   if (!solved)
-    return hev__fail(err, HEV_ERR_SIMULATION, "the fit's normal equations could not be solved (KLU status %d)",
-                     (int)common.status);
+    return hev__fail(err, HEV_ERR_SIMULATION,
+                     "the fit's normal equations could not be solved (KLU status %d, reciprocal condition %.3g)",
+                     (int)common.status, num ? common.rcond : 0.0);
   return HEV_OK;
 #else
   (void)m;

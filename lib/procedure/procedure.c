@@ -17,7 +17,7 @@
 #define DEFAULT_MAX_CD_CYCLES 64
 #define FIRST_CD_CYCLES 4
 /* SAE J1711's tolerance on a charge-sustaining test's net energy change,
- * used as the US procedures' criterion (docs/procedures.md section 2.4). */
+ * used as the US procedures' criterion (docs/procedures.md section 3.1). */
 #define US_CRITERION_PERCENT 1.0
 
 static const char *const k_names[] = {"wltp", "phev-wltp", "ftp75", "hwfet", "us06"};

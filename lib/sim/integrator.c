@@ -158,8 +158,9 @@ int hev__cvode_step(hev__cvode *c, const hev__held *h, double dt_s, double *soc,
   if (!flag) flag = CVodeSetStopTime(c->mem, dt_s);
   if (!flag) flag = CVode(c->mem, dt_s, c->y, &t, CV_NORMAL);
   if (flag < 0 || !isfinite(v[0]) || !isfinite(v[1]))
-    return hev__fail(err, HEV_ERR_SIMULATION, "CVODE could not integrate the step of %g s (flag %d, %s)", dt_s, flag,
-                     CVodeGetReturnFlagName(flag));
+    /* the flag's number only: CVodeGetReturnFlagName allocates its text */
+    return hev__fail(err, HEV_ERR_SIMULATION, "CVODE could not integrate the step of %g s (CVODE flag %d)", dt_s,
+                     flag);
   if (c->battery) *soc = v[0];
   /* the thermostat holds: an overshoot within CVODE's tolerance is the radiator's */
   *temperature_C = v[1] > c->thermal->thermostat_C ? c->thermal->thermostat_C : v[1];

@@ -94,6 +94,7 @@ static int drive(struct hev_vehicle *v, const struct hev_cycle *c, const hev__ru
         return hev__fail(&v->err, HEV_ERR_ABORTED, "%s: the trace callback stopped the run at step %ld", c->name,
                          (long)at + 1);
     }
+    v->drives++;
   }
   return HEV_OK;
 }
@@ -101,16 +102,7 @@ static int drive(struct hev_vehicle *v, const struct hev_cycle *c, const hev__ru
 int hev__run_cycle(struct hev_vehicle *v, const struct hev_cycle *c, const hev__run_io *io) {
   hev__vehicle_reset(v, c->time_s[0]);
   v->drives = 0;
-  int st = drive(v, c, io, 0, v->repeats, 0);
-  v->drives = v->repeats;
-  return st;
-}
-
-int hev__run_cycle_again(struct hev_vehicle *v, const struct hev_cycle *c, const hev__run_io *io,
-                         int32_t first_phase) {
-  int st = drive(v, c, io, v->drives, 1, first_phase);
-  v->drives++;
-  return st;
+  return drive(v, c, io, 0, v->repeats, 0);
 }
 
 /* The charge balance of a run at equivalence factor s: g(s) = SoC_end - SoC_start. */

@@ -30,12 +30,9 @@ int hev__run_step(struct hev_vehicle *v, double dt, double speed, double accel, 
 void hev__run_copy_state(const struct hev_vehicle *v, hev_state *out);
 
 /* Reset to the cycle's first time, then drive the cycle v->repeats times
- * back to back (the state carries over). */
+ * back to back (the state carries over). v->drives counts the drives
+ * completed (a failed run's partial drive is not counted, nor its phases). */
 int hev__run_cycle(struct hev_vehicle *v, const struct hev_cycle *c, const hev__run_io *io);
-/* Drive the cycle once more from the state the last drive left (no reset);
- * its phases are written from phases[first_phase] on. */
-int hev__run_cycle_again(struct hev_vehicle *v, const struct hev_cycle *c, const hev__run_io *io,
-                         int32_t first_phase);
 
 /* Search s_const so that a run ends at its initial SoC within tol
  * (docs/model/hybrid.md); sets v->s_const, the cs_* fields and

@@ -99,6 +99,38 @@ static void bilinear_recovered_exactly(void **state) {
   hev_context_destroy(ctx);
 }
 
+/* Samples on one operating line (a CVT's or a series hybrid's): the data fix
+ * the map along the line only. The fit still fits them, and extends the map
+ * from them flat instead of leaving it undetermined. */
+static void operating_line(void **state) {
+  (void)state;
+  hev_context *ctx;
+  hev_spec *spec = conventional(&ctx);
+  samples s = make_samples(401, bilinear_fuel, 0.0, 1);
+  double f_max = 0.0;
+  for (int64_t k = 0; k < s.n; k++) {
+    s.w[k] = 1000.0 + 10.0 * (double)k;
+    s.t[k] = 20.0 + 0.025 * (s.w[k] - 1000.0);
+    s.f[k] = bilinear_fuel(s.w[k], s.t[k]);
+    f_max = fmax(f_max, s.f[k]);
+  }
+  hev_fit_report r = {0};
+  r.struct_size = sizeof r;
+  int st = hev_calibrate_ice_map(spec, s.n, s.w, s.t, s.f, NULL, &r);
+  if (st == HEV_ERR_UNSUPPORTED) skip();
+  if (st) fail_msg("%s", hev_spec_error(spec));
+  assert_true(r.rms_residual < 1e-6);
+  assert_true(r.n_empty_cells > 0); /* most of the grid has no sample: reported */
+  const double *fs;
+  int32_t nf;
+  assert_int_equal(hev_spec_get_array(spec, "ice.fuel_map.fuel_g_per_s", &fs, &nf), HEV_OK);
+  for (int32_t c = 0; c < nf; c++) /* the corners far from the line stay within the data's range */
+    if (!(fs[c] >= 0.0 && fs[c] <= 1.5 * f_max)) fail_msg("node %d: %g g/s, the data reach %g", (int)c, fs[c], f_max);
+  free_samples(&s);
+  hev_spec_destroy(spec);
+  hev_context_destroy(ctx);
+}
+
 /* 10 000 samples with noise of 0.02 g/s (standard deviation): the residual
  * is the noise, and the map is within 0.01 g/s of the truth inside the data. */
 static void curved_with_noise(void **state) {
@@ -211,6 +243,12 @@ static void refused(void **state) {
   o.struct_size = 4;
   assert_int_equal(hev_calibrate_ice_map(spec, s.n, s.w, s.t, s.f, &o, NULL), HEV_ERR_ARG);
   CONTAINS(hev_spec_error(spec), "hev_ice_fit_options: struct_size 4");
+  /* a fit beyond a key's range (fuel in g/h taken for g/s: 3600 times too much)
+   * is refused before anything is set, with its message */
+  for (int64_t k = 0; k < s.n; k++) s.f[k] = 3600.0 * bilinear_fuel(s.w[k], s.t[k]);
+  assert_int_equal(hev_calibrate_ice_map(spec, s.n, s.w, s.t, s.f, NULL, NULL), HEV_ERR_RANGE);
+  CONTAINS(hev_spec_error(spec), "the fitted ice.fuel_map.fuel_g_per_s[");
+  CONTAINS(hev_spec_error(spec), "outside the key's range [0, 1000]");
   /* nothing refused left a map behind */
   const double *arr;
   int32_t na;
@@ -311,6 +349,12 @@ static void battery_recovered(void **state) {
   t[10] = t[9];
   assert_int_equal(hev_calibrate_battery(spec, N, t, i, v, soc, NULL, NULL), HEV_ERR_RANGE);
   CONTAINS(hev_spec_error(spec), "sample 11: time_s must increase");
+  t[10] = 10.0;
+  /* data no battery gives: the voltage rising with the discharge current
+   * (V = -50 + 3 I, positive for I in 20..50 A) fit an OCV of -50 V: refused */
+  for (int k = 0; k < N; k++) i[k] = 35.0 + 15.0 * sin(0.05 * k), v[k] = -50.0 + 3.0 * i[k];
+  assert_int_equal(hev_calibrate_battery(spec, N, t, i, v, soc, NULL, NULL), HEV_ERR_RANGE);
+  CONTAINS(hev_spec_error(spec), "the fitted battery.ocv.voltage_V[");
   free(t), free(i), free(v), free(soc);
   hev_spec_destroy(spec);
   hev_context_destroy(ctx);
@@ -368,6 +412,7 @@ static void battery_round_trip(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(bilinear_recovered_exactly),
+      cmocka_unit_test(operating_line),
       cmocka_unit_test(curved_with_noise),
       cmocka_unit_test(round_trip),
       cmocka_unit_test(refused),

@@ -108,6 +108,29 @@ static void phases_add_up(void **state) {
   drop(&f);
 }
 
+static int stop_at_1000(void *user, const hev_state *s) {
+  (void)user;
+  return s->step >= 1000;
+}
+
+/* A run the trace callback stops: its summary counts no phase of the
+ * unfinished drive. */
+static void phases_of_a_stopped_run(void **state) {
+  (void)state;
+  fixture f;
+  make(&f, "conventional-hatchback");
+  hev_cycle *c = cycle(&f, "wltc3b");
+  hev_phase_result ph[8];
+  hev_run_options o = phase_options(ph, 8);
+  o.repeat = 2;
+  hev_summary s = {0};
+  s.struct_size = sizeof s;
+  assert_int_equal(hev_run(f.v, c, &o, &s, stop_at_1000, NULL), HEV_ERR_ABORTED);
+  assert_int_equal(s.n_phases, 0);
+  hev_cycle_destroy(c);
+  drop(&f);
+}
+
 static void phases_refused(void **state) {
   (void)state;
   fixture f;
@@ -420,7 +443,7 @@ static void procedure_refused(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(phases_add_up),  cmocka_unit_test(phases_refused),  cmocka_unit_test(ice_start_options),
+      cmocka_unit_test(phases_add_up),  cmocka_unit_test(phases_refused),  cmocka_unit_test(phases_of_a_stopped_run),  cmocka_unit_test(ice_start_options),
       cmocka_unit_test(wltp_headline),  cmocka_unit_test(ftp75_weighting), cmocka_unit_test(phev_weighting),
       cmocka_unit_test(procedure_refused),   cmocka_unit_test(cold_start_conventional),
   };
