@@ -23,6 +23,7 @@ typedef struct run_args {
   const char *ice_start; /* --ice-start cold|hot */
   const char *integrator; /* --integrator explicit|cvode */
   const char *ambient; /* --ambient DEGC */
+  const char *substeps; /* --substeps N */
   const char **sets; /* --set texts in command-line order */
   int n_sets;
 } run_args;
@@ -72,6 +73,8 @@ static int parse_args(int argc, char **argv, run_args *a) {
       once = &a->integrator;
     } else if ((r = cli_opt_value(argc, argv, &i, "run", name = "--ambient", &v)) != 0) {
       once = &a->ambient;
+    } else if ((r = cli_opt_value(argc, argv, &i, "run", name = "--substeps", &v)) != 0) {
+      once = &a->substeps;
     } else if ((r = cli_opt_value(argc, argv, &i, "run", "--set", &v)) != 0) {
       if (r > 0) {
         const char *eq = strchr(v, '=');
@@ -101,6 +104,8 @@ static int parse_args(int argc, char **argv, run_args *a) {
                                   "--initial-soc, --ice-start and --trace");
   if (a->integrator && strcmp(a->integrator, "explicit") != 0 && strcmp(a->integrator, "cvode") != 0)
     return cli_usage_error("run", "--integrator needs explicit or cvode, got '%s'", a->integrator);
+  if (a->procedure && a->substeps)
+    return cli_usage_error("run", "--procedure runs with the explicit integrator's single step: it excludes --substeps");
   if (a->procedure && a->ambient)
     return cli_usage_error("run", "--procedure runs at the vehicle's ambient_C: give it with --set ambient_C=...");
   if (a->procedure && a->integrator)
@@ -298,6 +303,13 @@ static int simulate(const run_args *a, hev_vehicle *veh, const hev_cycle *cycle,
   opts.charge_depleting = a->cd;
   if (a->ice_start) opts.ice_start = strcmp(a->ice_start, "hot") == 0 ? HEV_ICE_START_HOT : HEV_ICE_START_COLD;
   if (a->integrator && strcmp(a->integrator, "cvode") == 0) opts.integrator = HEV_INTEGRATOR_CVODE;
+  if (a->substeps) {
+    char *end;
+    long n = strtol(a->substeps, &end, 10);
+    if (end == a->substeps || *end != '\0') return cli_usage_error("run", "--substeps needs a whole number, got '%s'", a->substeps);
+    /* out of range: the library says so, with the value */
+    opts.substeps = n < INT32_MIN ? INT32_MIN : n > INT32_MAX ? INT32_MAX : (int32_t)n;
+  }
   if (a->ambient) {
     char *end;
     opts.ambient_C = strtod(a->ambient, &end);

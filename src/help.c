@@ -13,7 +13,7 @@ static const command_help helps[] = {
     {"run",
      "usage: hevsim run [--preset NAME | --vehicle FILE] [--cycle NAME|FILE]\n"
      "                  [--set KEY=VALUE]... [--initial-soc X] [--cs | --cd] [--repeat N]\n"
-     "                  [--ice-start cold|hot] [--integrator explicit|cvode] [--ambient DEGC]\n"
+     "                  [--ice-start cold|hot] [--integrator explicit|cvode] [--substeps N] [--ambient DEGC]\n"
      "                  [--json] [--trace FILE.csv]\n"
      "       hevsim run --procedure wltp|phev-wltp|ftp75|hwfet|us06 [--preset NAME | --vehicle FILE]\n"
      "                  [--cycle NAME|FILE] [--set KEY=VALUE]... [--json]\n"
@@ -34,6 +34,7 @@ static const command_help helps[] = {
      "  --ice-start cold|hot  ICE at ambient_C (cold) or at its thermostat (hot) at the start\n"
      "  --integrator explicit|cvode  how SoC and ICE temperature advance in a step (cvode: a build option)\n"
      "  --ambient DEGC     the run's ambient temperature, -40..60 (default: the vehicle's ambient_C)\n"
+     "  --substeps N       explicit integrator: N sub-steps a step with the operating point held (1..1000)\n"
      "  --procedure NAME   a test procedure: WLTP with the charge-balance correction, the\n"
      "                     plug-in WLTP with utility factors, FTP-75, HWFET or US06\n"
      "  --json             print every result as one JSON object\n"

@@ -88,6 +88,7 @@ static const summary_field fields[] = {
     DBL_FIELD(ice_start_temperature_C, "degC"),
     INT_FIELD(integrator),
     DBL_FIELD(ambient_C, "degC"),
+    INT_FIELD(substeps),
 };
 
 #define PH_INT(f) {#f, "", offsetof(hev_phase_result, f), 1}

@@ -479,9 +479,13 @@ typedef struct hev_run_options {
   int32_t reserved4;
   double ambient_C;         /**< the run's ambient temperature, -40..60 degC; below -273.15 (INIT: -300): the
                                  vehicle's ambient_C */
+  int32_t substeps;         /**< HEV_INTEGRATOR_EXPLICIT: Euler sub-steps per step with the operating point
+                                 held, 1..1000 (0 means 1) */
+  int32_t reserved5;
 } hev_run_options;
 
-#define HEV_RUN_OPTIONS_INIT {sizeof(hev_run_options), -1.0, 0, 0, 0, 0, 0.0, 0.0, 0, 1, 0, 0, 0.0, 0, 0, 0, 0, -300.0}
+#define HEV_RUN_OPTIONS_INIT \
+  {sizeof(hev_run_options), -1.0, 0, 0, 0, 0, 0.0, 0.0, 0, 1, 0, 0, 0.0, 0, 0, 0, 0, -300.0, 0, 0}
 
 /** Results of a run. Every field is defined in docs/outputs.md. */
 typedef struct hev_summary {
@@ -552,6 +556,8 @@ typedef struct hev_summary {
   int32_t integrator;           /**< enum hev_integrator of the run */
   int32_t reserved5;
   double ambient_C;             /**< the run's ambient temperature */
+  int32_t substeps;             /**< explicit sub-steps per step (1 unless asked) */
+  int32_t reserved6;
 } hev_summary;
 
 /** Per-step trace callback: return 0 to go on, non-zero to stop the run

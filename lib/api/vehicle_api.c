@@ -113,6 +113,14 @@ static int check_options(hev_vehicle *v, const hev_run_options *o) {
   if (HAS_FIELD(o, ambient_C) && o->ambient_C >= -273.15 && o->ambient_C > v->pt.thermal.thermostat_C)
     return hev__fail(&v->err, HEV_ERR_INCONSISTENT, "ambient_C: %g is above ice.thermal.thermostat_C (%g)",
                      o->ambient_C, v->pt.thermal.thermostat_C);
+  if (HAS_FIELD(o, substeps) && !(o->substeps >= 0 && o->substeps <= 1000))
+    return hev__fail(&v->err, HEV_ERR_RANGE, "substeps: must be within [1, 1000], or 0 for 1, got %d",
+                     (int)o->substeps);
+  if (HAS_FIELD(o, reserved5) && o->reserved5 != 0)
+    return hev__fail(&v->err, HEV_ERR_ARG, "reserved5: must be 0 (HEV_RUN_OPTIONS_INIT), got %d", (int)o->reserved5);
+  if (HAS_FIELD(o, substeps) && o->substeps > 1 && HAS_FIELD(o, integrator) && o->integrator == HEV_INTEGRATOR_CVODE)
+    return hev__fail(&v->err, HEV_ERR_INCONSISTENT,
+                     "substeps: sub-steps are the explicit integrator's; CVODE chooses its own steps");
   if (HAS_FIELD(o, integrator) && o->integrator == HEV_INTEGRATOR_CVODE) {
     if (!hev__cvode_available())
       return hev__fail(&v->err, HEV_ERR_UNSUPPORTED,
@@ -154,6 +162,7 @@ static void apply_options(hev_vehicle *v, const hev_run_options *o) {
   v->pt.thermal.ambient_C = o && HAS_FIELD(o, ambient_C) && o->ambient_C >= -273.15 ? o->ambient_C : v->ambient_spec_C;
   v->ice_start = o && HAS_FIELD(o, ice_start) ? o->ice_start : HEV_ICE_START_VEHICLE;
   v->integrator = o && HAS_FIELD(o, integrator) ? o->integrator : HEV_INTEGRATOR_EXPLICIT;
+  v->substeps = o && HAS_FIELD(o, substeps) && o->substeps > 1 ? o->substeps : 1;
   v->ice_t0_C = ice_start_temperature(v, v->ice_start, o && HAS_FIELD(o, ice_temperature_C) ? o->ice_temperature_C : 0.0);
   v->drives = v->phases_per_drive = 0;
   v->cs_runs = 0;

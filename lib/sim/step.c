@@ -140,8 +140,23 @@ static int advance_states(struct hev_vehicle *v, const hev__op *op, double soc, 
     *t_next = T;
     return HEV_OK;
   }
-  *soc_next = pt->hybrid ? hev__battery_soc_after(&pt->battery, soc, op->battery_current_A, dt) : soc;
-  *t_next = hev__ice_thermal_step(&pt->thermal, v->ice_state.temperature_C, fuel_W, brake_W, dt);
+  if (v->substeps <= 1) { /* eq. 8 with the step's current, one Euler step of the warm-up */
+    *soc_next = pt->hybrid ? hev__battery_soc_after(&pt->battery, soc, op->battery_current_A, dt) : soc;
+    *t_next = hev__ice_thermal_step(&pt->thermal, v->ice_state.temperature_C, fuel_W, brake_W, dt);
+    return HEV_OK;
+  }
+  /* sub-steps with the terminal power held: the current follows OCV(SoC) and R0(SoC) */
+  double h = dt / v->substeps, s = soc, T = v->ice_state.temperature_C;
+  for (int32_t k = 0; k < v->substeps; k++) {
+    if (pt->hybrid) {
+      hev__battery_op b;
+      hev__battery_solve(&pt->battery, s, op->battery_power_W, &b);
+      s = hev__battery_soc_after(&pt->battery, s, b.current_A, h);
+    }
+    T = hev__ice_thermal_step(&pt->thermal, T, fuel_W, brake_W, h);
+  }
+  *soc_next = s;
+  *t_next = T;
   return HEV_OK;
 }
 

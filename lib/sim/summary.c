@@ -113,6 +113,7 @@ void hev__vehicle_summary(const struct hev_vehicle *v, hev_summary *out) {
   s.ice_start_temperature_C = v->ice_t0_C;
   s.integrator = v->integrator;
   s.ambient_C = v->pt.thermal.ambient_C;
+  s.substeps = v->substeps;
   s.cs_status = v->cs_status;
   s.cs_s_lo = v->cs_s_lo;
   s.cs_delta_soc_lo = v->cs_g_lo;

@@ -68,6 +68,7 @@ struct hev_vehicle {
   int32_t phases_per_drive; /* phase results per drive of the run's cycle; 0 for hev_step */
   struct hev_cycle *procedure_cycle; /* the last procedure's own cycle: its phase names are in the results */
   int32_t integrator;       /* enum hev_integrator of the run */
+  int32_t substeps;         /* explicit sub-steps per step */
   double ambient_spec_C;    /* the vehicle description's ambient_C (pt.thermal.ambient_C is the run's) */
   struct hev__cvode *cvode; /* created by the first run that asks for CVODE */
 };

@@ -12,7 +12,7 @@ set(fields n_steps trace_deficit_steps gear_shifts duration_s distance_km fuel_g
     cd_fuel_g cd_co2_g cd_delta_e_reess_Wh cs_part_distance_km cs_part_fuel_g cs_part_co2_g
     cs_part_delta_e_reess_Wh time_sup_ep_s time_sup_rb_s time_sup_ch_s time_sup_ea_s time_sup_hy_s
     time_sup_ice_s time_parallel_s time_electric_s time_series_s time_split_s n_phases ice_start
-    ice_start_temperature_C integrator ambient_C)
+    ice_start_temperature_C integrator ambient_C substeps)
 # and the phases: one object per phase with these numbers (and its name)
 set(phase_fields cycle_index phase_index t_start_s t_end_s distance_km fuel_g co2_g co2_g_per_km
     fuel_l_per_100km fuel_energy_J delta_e_reess_Wh ice_on_time_s wheel_energy_pos_kWh)

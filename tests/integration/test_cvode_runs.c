@@ -27,14 +27,15 @@ static void cvode_matches_explicit(void **state) {
     hev_vehicle *v;
     assert_int_equal(hev_spec_from_preset(ctx, name, &s), HEV_OK);
     assert_int_equal(hev_vehicle_create(ctx, s, &v), HEV_OK);
-    double co2[2], soc[2];
-    for (int32_t k = 0; k < 2; k++) {
+    double co2[3], soc[3];
+    for (int32_t k = 0; k < 3; k++) { /* explicit, CVODE, explicit with 1000 sub-steps a step */
       hev_run_options o = HEV_RUN_OPTIONS_INIT;
-      o.integrator = k;
+      o.integrator = k == 1 ? HEV_INTEGRATOR_CVODE : HEV_INTEGRATOR_EXPLICIT;
+      o.substeps = k == 2 ? 1000 : 0;
       hev_summary sum = {0};
       sum.struct_size = sizeof sum;
       if (hev_run(v, c, &o, &sum, NULL, NULL)) fail_msg("%s: %s", name, hev_vehicle_error(v));
-      assert_int_equal(sum.integrator, k);
+      assert_int_equal(sum.integrator, o.integrator);
       assert_true(fabs(sum.audit_residual_rel) < 1e-9); /* the audit closes with either */
       co2[k] = sum.co2_g_per_km, soc[k] = sum.soc_end;
     }
@@ -42,6 +43,17 @@ static void cvode_matches_explicit(void **state) {
     printf("  %-28s explicit %.3f cvode %.3f g/km (%+.4f %%), SoC end %.6f / %.6f\n", name, co2[0], co2[1],
            100.0 * rel, soc[0], soc[1]);
     if (!(fabs(rel) < 0.005)) fail_msg("%s: cvode and explicit differ by %.3f %%", name, 100.0 * rel);
+    /* The explicit step refined 1000 times converges on CVODE's result: it ends
+     * nearer CVODE's SoC than the single step does, within 2e-5, with the CO2
+     * within 1e-4. Not closer: CVODE's relative tolerance (1e-8 of the SoC a
+     * step) adds up over 1800 steps to about 1e-5, and each step's choice sees
+     * the SoC, so tiny differences can change a later choice. */
+    printf("  %-28s explicit x1000 %.3f g/km, SoC end %.7f (CVODE %.7f, single step %.7f)\n", name, co2[2], soc[2],
+           soc[1], soc[0]);
+    double off1 = fabs(soc[0] - soc[1]), off1000 = fabs(soc[2] - soc[1]);
+    if (!(off1000 < 2e-5 && (off1 < 1e-6 || off1000 < off1) && fabs(co2[2] / co2[1] - 1.0) < 1e-4))
+      fail_msg("%s: the sub-stepped explicit run (%.7f, %.4f g/km) does not match CVODE (%.7f, %.4f g/km)", name,
+               soc[2], co2[2], soc[1], co2[1]);
     hev_vehicle_destroy(v);
     hev_spec_destroy(s);
   }
