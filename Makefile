@@ -5,7 +5,7 @@
 #                  1. -Werror build, ctest
 #                  2. AddressSanitizer + UndefinedBehaviorSanitizer build (gcc), ctest
 #                  3. the C tests (labels unit, integration) under valgrind
-#                  4. a build without SUNDIALS (HEVSIM_WITH_CVODE=OFF), ctest
+#                  4. a build without SUNDIALS and SuiteSparse (CVODE and KLU off), ctest
 #   make clean   remove the build directories made here
 #
 # Both first run `make deps`, which installs the Debian packages that are
@@ -23,7 +23,7 @@ ASAN_CC    ?= gcc
 # libc6-dev and binutils come with g++ anyway; they are named because the
 # build needs the C headers and the tests call nm and readelf.
 DEB_PACKAGES := cmake make gcc g++ libc6-dev binutils pkg-config \
-                libjansson-dev libcsv-dev libcmocka-dev valgrind libsundials-dev
+                libjansson-dev libcsv-dev libcmocka-dev valgrind libsundials-dev libsuitesparse-dev
 
 SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
@@ -47,13 +47,14 @@ validation: deps
 	HEVSIM_TEST_DATA=$(CURDIR)/tests/data HEVSIM_VALIDATION_WRITE=1 $(BUILD_DIR)/tests/test_validation
 
 test: deps test-werror test-sanitize test-valgrind test-nocvode
-	@echo "make test: all passed (-Werror build, ASan+UBSan, valgrind, without CVODE)"
+	@echo "make test: all passed (-Werror build, ASan+UBSan, valgrind, without CVODE and KLU)"
 
-# The library without SUNDIALS: everything but the CVODE integrator builds
-# and passes (the CVODE tests skip themselves).
+# The library without SUNDIALS and SuiteSparse: everything but the CVODE
+# integrator and the calibration builds
+# and passes (their tests skip themselves).
 test-nocvode:
-	@echo "== make test 4/4: build without CVODE in $(PLAIN_DIR)/, ctest"
-	$(CMAKE) -S . -B $(PLAIN_DIR) -DCMAKE_BUILD_TYPE=Release -DHEVSIM_WERROR=ON -DHEVSIM_WITH_CVODE=OFF
+	@echo "== make test 4/4: build without CVODE and KLU in $(PLAIN_DIR)/, ctest"
+	$(CMAKE) -S . -B $(PLAIN_DIR) -DCMAKE_BUILD_TYPE=Release -DHEVSIM_WERROR=ON -DHEVSIM_WITH_CVODE=OFF -DHEVSIM_WITH_KLU=OFF
 	$(CMAKE) --build $(PLAIN_DIR) -j $(JOBS)
 	$(CTEST) --test-dir $(PLAIN_DIR) --output-on-failure --no-tests=error -j $(JOBS)
 

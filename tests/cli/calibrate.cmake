@@ -3,6 +3,14 @@
 # report on stderr, and the refusals.
 include(${CMAKE_CURRENT_LIST_DIR}/helpers/cli_common.cmake)
 
+# A build without KLU has no fit: it says so, and there is nothing more to check.
+execute_process(COMMAND "${HEVSIM}" calibrate ice "${FIX}/ice_samples.csv" WORKING_DIRECTORY "${HEV_WORK}"
+                RESULT_VARIABLE probe_rc OUTPUT_QUIET ERROR_VARIABLE probe_err)
+if(probe_err MATCHES "no KLU")
+  message(STATUS "skipped: this build has no KLU")
+  return()
+endif()
+
 hev_exec(c 0 calibrate ice "${FIX}/ice_samples.csv" --grid 8x6)
 string(JSON n_w LENGTH "${c_out}" ice fuel_map speed_rpm)
 string(JSON n_t LENGTH "${c_out}" ice fuel_map torque_Nm)

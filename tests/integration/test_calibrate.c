@@ -246,9 +246,12 @@ static void refused(void **state) {
   /* a fit beyond a key's range (fuel in g/h taken for g/s: 3600 times too much)
    * is refused before anything is set, with its message */
   for (int64_t k = 0; k < s.n; k++) s.f[k] = 3600.0 * bilinear_fuel(s.w[k], s.t[k]);
-  assert_int_equal(hev_calibrate_ice_map(spec, s.n, s.w, s.t, s.f, NULL, NULL), HEV_ERR_RANGE);
-  CONTAINS(hev_spec_error(spec), "the fitted ice.fuel_map.fuel_g_per_s[");
-  CONTAINS(hev_spec_error(spec), "outside the key's range [0, 1000]");
+  int gh = hev_calibrate_ice_map(spec, s.n, s.w, s.t, s.f, NULL, NULL);
+  if (gh != HEV_ERR_UNSUPPORTED) { /* a build with KLU fits, then refuses */
+    assert_int_equal(gh, HEV_ERR_RANGE);
+    CONTAINS(hev_spec_error(spec), "the fitted ice.fuel_map.fuel_g_per_s[");
+    CONTAINS(hev_spec_error(spec), "outside the key's range [0, 1000]");
+  }
   /* nothing refused left a map behind */
   const double *arr;
   int32_t na;
