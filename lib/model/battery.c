@@ -349,6 +349,14 @@ int hev__battery_build(hev__battery *b, const hev__battery_params *p, const hev_
   b->i_max_charge_A = np * r.i_chg;
   b->p_max_discharge_W = p->power_max_discharge_W;
   b->p_max_charge_W = p->power_max_charge_W;
+  {
+    const double t = HEV__BATTERY_TOL;
+    b->lim_v_lo = b->v_min_V - t * fabs(b->v_min_V), b->lim_v_hi = b->v_max_V + t * fabs(b->v_max_V);
+    b->lim_i_lo = -b->i_max_charge_A - t * fabs(-b->i_max_charge_A);
+    b->lim_i_hi = b->i_max_discharge_A + t * fabs(b->i_max_discharge_A);
+    b->lim_p_lo = -b->p_max_charge_W - t * fabs(-b->p_max_charge_W);
+    b->lim_p_hi = b->p_max_discharge_W + t * fabs(b->p_max_discharge_W);
+  }
   b->n_soc = n;
   b->inv_dsoc = (double)(n - 1);
   b->dsoc = 1.0 / (double)(n - 1);

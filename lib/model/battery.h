@@ -58,6 +58,10 @@ typedef struct hev__battery {
   double cell_current_max_discharge_A, cell_current_max_charge_A;
   double r0_scale;              /* pack R0 / cell table R0 = n_s / n_p * r0_factor (* Q_ref / Q_cell for defaults) */
   double energy_full_J;         /* chemical energy between SoC 0 and 1, hev__battery_energy_between(b, 0, 1) */
+  /* The limits of hev__battery_within with its tolerance: lo - t |lo| and
+   * hi + t |hi| of voltage, current (charge negative) and power, taken at
+   * build so that the candidate search compares only. */
+  double lim_v_lo, lim_v_hi, lim_i_lo, lim_i_hi, lim_p_lo, lim_p_hi;
 } hev__battery;
 
 /* The operating point of one terminal power request. */
@@ -167,9 +171,8 @@ static inline void hev__battery_solve_point(const hev__battery *b, const hev__ba
   op->current_A = I;
   op->chem_power_W = ocv * I;
   op->loss_W = r0 * I * I;
-  op->feasible = hev__battery_within(V, b->v_min_V, b->v_max_V) &&
-                 hev__battery_within(I, -b->i_max_charge_A, b->i_max_discharge_A) &&
-                 hev__battery_within(power_W, -b->p_max_charge_W, b->p_max_discharge_W);
+  op->feasible = V >= b->lim_v_lo && V <= b->lim_v_hi && I >= b->lim_i_lo && I <= b->lim_i_hi &&
+                 power_W >= b->lim_p_lo && power_W <= b->lim_p_hi; /* hev__battery_within, its bounds taken once */
 }
 
 /* Extensions of the parameters' meaning (all documented in battery.md):

@@ -515,6 +515,7 @@ void hev__em_row_at(const hev__em *em, double w_radps, hev__em_row *row) {
   row->hi = row->lo + em->n_torque;
   row->a = x - i;
   row->flip = w_radps < 0.0;
+  row->k_torque = row->flip ? -em->inv_dtorque : em->inv_dtorque; /* (-T) k = T (-k) exactly */
   row->w = w_radps;
   double lo, hi, tol = FEAS_TOL * em->max_torque_Nm;
   hev__em_torque_range(em, w_radps, &lo, &hi);

@@ -119,6 +119,7 @@ typedef struct hev__em_row {
   const double *lo, *hi; /* map rows either side of |w| */
   double a;              /* weight of hi, 0..1 */
   int32_t flip;          /* w < 0: the map is read at -T */
+  double k_torque;       /* grid units per N*m, negated when flip: the torque's grid coordinate is T k_torque */
   int32_t speed_ok;      /* w finite and |w| <= max speed (with tolerance) */
   double w;              /* the signed machine speed */
   double t_lo, t_hi;     /* torque range at w, widened by the tolerance */
@@ -126,7 +127,7 @@ typedef struct hev__em_row {
 void hev__em_row_at(const hev__em *em, double w_radps, hev__em_row *row);
 
 static inline double hev__em_row_efficiency(const hev__em *em, const hev__em_row *r, double T_Nm) {
-  double y = (r->flip ? -T_Nm : T_Nm) * em->inv_dtorque + HEV__EM_TORQUE_HALF, top = (double)(em->n_torque - 1);
+  double y = T_Nm * r->k_torque + HEV__EM_TORQUE_HALF, top = (double)(em->n_torque - 1);
   y = y > 0.0 ? y : 0.0; /* NaN reads as 0 */
   y = y < top ? y : top;
   int32_t j = (int32_t)y;

@@ -137,7 +137,7 @@ HOT void cand_init(hev__cand *r, const hev__column *c) {
  * OCV and R0): 1 if it and the step's power limits allow it. */
 HOT int battery(const hev__powertrain *pt, const hev__hybrid_step *hs, double p_tb, hev__battery_op *b) {
   hev__battery_solve_point(&pt->battery, &hs->battery, p_tb, b);
-  return b->feasible && !(p_tb > hs->p_dis_max_W * (1.0 + TOL) + TOL) && !(-p_tb > hs->p_chg_max_W * (1.0 + TOL) + TOL);
+  return b->feasible && !(p_tb > hs->p_dis_lim_W) && !(-p_tb > hs->p_chg_lim_W);
 }
 
 /* Finish a candidate whose bus balance is done: the battery's answer. */
@@ -477,6 +477,8 @@ int32_t hev__hybrid_columns(const hev__powertrain *pt, const hev__demand *d, dou
   hs->w_fd = hs->w_wheel * pt->fd.ratio;
   hs->p_dis_max_W = hev__battery_max_discharge_power(&pt->battery, soc, dt);
   hs->p_chg_max_W = hev__battery_max_charge_power(&pt->battery, soc, dt);
+  hs->p_dis_lim_W = hs->p_dis_max_W * (1.0 + TOL) + TOL; /* with the tolerance: once a step, not a candidate */
+  hs->p_chg_lim_W = hs->p_chg_max_W * (1.0 + TOL) + TOL;
   hev__battery_point_at(&pt->battery, soc, &hs->battery);
   hs->dcdc_hv_W = hev__eps_dcdc_hv_power(&pt->eps, pt->eps.lv_load_W);
   hs->dcdc_loss_W = hev__eps_dcdc_loss(&pt->eps);

@@ -188,6 +188,7 @@ typedef struct hev__hybrid_step {
   double w_wheel, w_fd;                /* wheel and final-drive input speeds */
   hev__battery_point battery;          /* OCV and R0 at the step's SoC */
   double p_dis_max_W, p_chg_max_W;     /* battery limits over the step */
+  double p_dis_lim_W, p_chg_lim_W;     /* the same with the feasibility tolerance */
   double dcdc_hv_W, dcdc_loss_W;       /* eq. A6 for the LV load */
   double p_fd_in_W;                    /* the demand at the final-drive input */
   double p_gb_in_W[HEV__MAX_GEARS];    /* and at the gearbox input, per gear */
