@@ -42,7 +42,7 @@ static int32_t phase_bounds(const struct hev_cycle *c, int32_t first[], int32_t 
   return c->n_phases;
 }
 
-/* At sample s of drive `drive_index` (counted from the reset): a phase that
+/* At sample s of drive `drive_index` (0-based): a phase that
  * starts there marks the totals, one that ends there is written, as the
  * difference, to phases[slot0 + its index]. */
 static void phase_marks(const struct hev_vehicle *v, const struct hev_cycle *c, const hev__run_io *io,
@@ -64,21 +64,20 @@ static void phase_marks(const struct hev_vehicle *v, const struct hev_cycle *c, 
   }
 }
 
-/* `repeats` drives from the vehicle's state, the first of them drive
- * first_drive since the reset; their phases go to phases[first_phase] on. */
-static int drive(struct hev_vehicle *v, const struct hev_cycle *c, const hev__run_io *io, int32_t first_drive,
-                 int32_t repeats, int64_t first_phase) {
+int hev__run_cycle(struct hev_vehicle *v, const struct hev_cycle *c, const hev__run_io *io) {
   static const hev__run_io none = {0, 0, 0, 0, 0, 0, 0};
   if (!io) io = &none;
   int st = HEV_OK;
   int32_t steps = c->n - 1;
   hev__totals marks[HEV__CYCLE_MAX_PHASES];
-  for (int32_t r = 0; r < repeats; r++) { /* back to back: the state carries over */
-    int64_t slot0 = first_phase + (int64_t)r * hev__run_phases_per_drive(c);
-    if (io->phases) phase_marks(v, c, io, first_drive + r, slot0, 0, marks);
+  hev__vehicle_reset(v, c->time_s[0]);
+  v->drives = 0;
+  for (int32_t r = 0; r < v->repeats; r++) { /* back to back: the state carries over */
+    int64_t slot0 = (int64_t)r * hev__run_phases_per_drive(c);
+    if (io->phases) phase_marks(v, c, io, r, slot0, 0, marks);
     for (int32_t k = 0; k < steps; k++) {
       double dt, speed, accel, slope;
-      size_t at = (size_t)(first_drive + r) * (size_t)steps + (size_t)k;
+      size_t at = (size_t)r * (size_t)steps + (size_t)k;
       hev__cycle_step(c, k, &dt, &speed, &accel, &slope);
       if ((st = hev__run_step(v, dt, speed, accel, slope))) {
         hev__err_prefix(&v->err, c->name);
@@ -89,7 +88,7 @@ static int drive(struct hev_vehicle *v, const struct hev_cycle *c, const hev__ru
         slot->struct_size = io->trace_stride;
         hev__run_copy_state(v, slot);
       }
-      if (io->phases) phase_marks(v, c, io, first_drive + r, slot0, k + 1, marks);
+      if (io->phases) phase_marks(v, c, io, r, slot0, k + 1, marks);
       if (io->sink && io->sink(io->user, &v->state) != 0)
         return hev__fail(&v->err, HEV_ERR_ABORTED, "%s: the trace callback stopped the run at step %ld", c->name,
                          (long)at + 1);
@@ -97,12 +96,6 @@ static int drive(struct hev_vehicle *v, const struct hev_cycle *c, const hev__ru
     v->drives++;
   }
   return HEV_OK;
-}
-
-int hev__run_cycle(struct hev_vehicle *v, const struct hev_cycle *c, const hev__run_io *io) {
-  hev__vehicle_reset(v, c->time_s[0]);
-  v->drives = 0;
-  return drive(v, c, io, 0, v->repeats, 0);
 }
 
 /* The charge balance of a run at equivalence factor s: g(s) = SoC_end - SoC_start. */

@@ -72,6 +72,14 @@ static void refused_without_cvode(void **state) {
   assert_int_equal(hev_spec_from_preset(ctx, "conventional", &s), HEV_OK);
   assert_int_equal(hev_vehicle_create(ctx, s, &v), HEV_OK);
   hev_run_options o = HEV_RUN_OPTIONS_INIT;
+  o.substeps = 1001;
+  assert_int_equal(hev_vehicle_reset(v, &o), HEV_ERR_RANGE);
+  CONTAINS(hev_vehicle_error(v), "substeps: must be within [1, 1000], or 0 for 1, got 1001");
+  o.substeps = 10;
+  o.integrator = HEV_INTEGRATOR_CVODE;
+  assert_int_equal(hev_vehicle_reset(v, &o), HEV_ERR_INCONSISTENT);
+  CONTAINS(hev_vehicle_error(v), "substeps: sub-steps are the explicit integrator's");
+  o.substeps = 0;
   o.integrator = 7;
   assert_int_equal(hev_vehicle_reset(v, &o), HEV_ERR_RANGE);
   CONTAINS(hev_vehicle_error(v), "integrator: must be an enum hev_integrator (0 explicit, 1 cvode), got 7");
