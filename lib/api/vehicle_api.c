@@ -260,13 +260,16 @@ int hev_run(hev_vehicle *v, const hev_cycle *cycle, const hev_run_options *optio
   apply_options(v, options);
   if (options && HAS_FIELD(options, charge_sustaining) && options->charge_sustaining && v->pt.hybrid) {
     double tol = HAS_FIELD(options, cs_tolerance) && options->cs_tolerance > 0.0 ? options->cs_tolerance : 0.0005;
+    hev__run_memo_open(v, cycle); /* the search's runs and the final one */
     if ((st = hev__run_charge_sustain(v, cycle, tol))) {
+      hev__run_memo_close(v);
       if (summary) hev__vehicle_summary(v, summary);
       return st;
     }
   }
   int32_t runs = v->cs_runs;
   st = hev__run_cycle(v, cycle, &io);
+  hev__run_memo_close(v);
   v->phases_per_drive = hev__run_phases_per_drive(cycle);
   v->cs_runs = runs ? runs + 1 : 0;
   if (summary) hev__vehicle_summary(v, summary);

@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 #include "control/optimiser.h"
 
+#include "control/memo.h"
+
 #include <math.h>
 
 /* Lower cost; at equal cost the lower ICE speed, then the higher gear. */
@@ -60,12 +62,22 @@ static void offer(pick *p, int32_t col, int32_t level, double cost, double ice_s
  * in turn, since better_key is a strict weak order. */
 static void sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols, int32_t n_cols,
                   const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
-                  const hev__cand_soa *ws, int want, pick p[3], hev__search_stats *st) {
+                  const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms, int want, pick p[3],
+                  hev__search_stats *st) {
   for (int32_t c = 0; c < n_cols; c++) {
     const hev__column *col = &cols[c];
     int admitted_class = col->ice_on ? ice->allow_ice_on : ice->allow_ice_off;
     if ((admitted_class != 0) != want) continue;
-    hev__hybrid_eval_column(pt, hs, col, ws);
+    /* a column an earlier run of the step costed: its record and the
+     * battery's answer now (a dead column is cheaper costed again) */
+    const hev__cand_record *rec = ms && !col->dead ? &ms->cols[c] : NULL;
+    if (rec && rec->n_levels == col->n_levels && col->fuel_factor > 0.0 && col->fuel_factor < INFINITY) {
+      hev__hybrid_replay_column(pt, hs, col, rec, ws);
+      memo->replayed++;
+    } else {
+      hev__hybrid_eval_column(pt, hs, col, ws);
+      if (rec) hev__memo_keep(memo, ms, c, col->n_levels, ws);
+    }
     st->candidates += col->n_levels;
     /* Pass k's best so far: an infinite cost is none (every cost offered
      * is finite, so the first candidate of a pass is taken). */
@@ -121,7 +133,8 @@ static void sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const h
 
 int hev__optimise_columns(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols,
                           int32_t n_cols, const hev__sup_decision *sup, const hev__ice_decision *ice,
-                          double s_per_lhv, const hev__cand_soa *ws, hev__op *best, hev__search_stats *stats) {
+                          double s_per_lhv, const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms,
+                          hev__op *best, hev__search_stats *stats) {
   /* The passes of hev__optimise: [0] admitted and within the torque
    * reserve, [1] admitted and feasible, [2] feasible. */
   pick p[3] = {{-1, 0, 0, 0.0, 0.0}, {-1, 0, 0, 0.0, 0.0}, {-1, 0, 0, 0.0, 0.0}};
@@ -131,8 +144,8 @@ int hev__optimise_columns(const hev__powertrain *pt, const hev__hybrid_step *hs,
    * is feasible, for the third pass. No choice changes: its candidates
    * could only win that pass, and ICE-on and ICE-off candidates never tie
    * (their ICE speeds differ). */
-  sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, 1, p, &st);
-  if (p[0].col < 0 && p[1].col < 0) sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, 0, p, &st);
+  sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, 1, p, &st);
+  if (p[0].col < 0 && p[1].col < 0) sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, 0, p, &st);
   if (stats) *stats = st;
   for (int k = 0; k < 3; k++) {
     if (p[k].col < 0) continue;

@@ -12,6 +12,7 @@
 #include <omp.h>
 #endif
 
+#include "control/memo.h"
 #include "fleet/fleet.h"
 #include "sim/vehicle.h"
 #include "spec/spec.h"
@@ -280,7 +281,8 @@ static int worker_init(engine *e, worker *w) {
 }
 
 static void worker_free(worker *w) {
-  if (w->built) hev__vehicle_release(w->v);
+  if (w->built) hev__vehicle_release(w->v); /* and its memo */
+  else if (w->v) hev__memo_destroy(&w->a, w->v->memo);
   hev__free(&w->a, w->v);
   hev__spec_free(w->spec);
   memset(w, 0, sizeof *w);
@@ -289,6 +291,10 @@ static void worker_free(worker *w) {
 /* The thread's vehicle made anew from its spec, as hev_vehicle_create
  * would make it, in the same struct. */
 static int worker_rebuild(worker *w) {
+  /* the charge-sustaining memo (control/memo.h) passes from row to row:
+   * every search clears it, and its pages stay mapped */
+  struct hev__memo *memo = w->v->memo;
+  w->v->memo = NULL;
   if (w->built) hev__vehicle_release(w->v);
   w->built = 0;
   memset(w->v, 0, sizeof *w->v);
@@ -297,8 +303,10 @@ static int worker_rebuild(worker *w) {
   if (st) { /* the build released what it had made */
     memset(w->v, 0, sizeof *w->v);
     w->v->alloc = w->a;
+    hev__memo_destroy(&w->a, memo);
     return st;
   }
+  w->v->memo = memo;
   w->built = 1;
   w->v->state.struct_size = sizeof w->v->state;
   return hev_vehicle_reset(w->v, NULL);

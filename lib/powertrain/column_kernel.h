@@ -13,6 +13,9 @@
  *   LT(a, b) .. EQ(a, b), NE (ordered)  masks    AND, ANDNOT (a and not b), OR
  *   MAX(a, b)  a > b ? a : b         MIN(a, b)  a < b ? a : b   (exactly, NaN too)
  *   SEL(m, a, b)  m ? a : b        SPLAT(x)  x in every lane    ANY(m)  some lane true
+ *   PICK(m, a, b)  SEL(m, a, b), computing a only if some lane takes it and
+ *                  b only if some lane takes it (for a side that divides:
+ *                  the divider is what limits the search, docs/performance.md)
  *
  * Internal. SPDX-License-Identifier: BSD-3-Clause */
 
@@ -33,6 +36,31 @@
 /* The kinds whose candidates are a plan and its slots (below). */
 static inline int hev__planned(int32_t kind) {
   return kind == HEV__COL_PARALLEL || kind == HEV__COL_OVERRUN || kind == HEV__COL_SERIES || kind == HEV__COL_SPLIT;
+}
+
+/* The shape of a planned column: its kind and how many machines it has
+ * where. The kernel reads the counts from here, not from the column, so
+ * that the search can be compiled for one shape with constants (its loops
+ * over the machines unrolled, column_lanes.h) and the same code serves
+ * every shape with the column's values. */
+typedef struct hk_shape {
+  int32_t kind;         /* enum hev__column_kind */
+  int32_t n_in, p2;     /* input-side machines (parallel); p2: the first of them is P2 */
+  int32_t n_p3, n_out;  /* output-side machines, of them P3 first */
+  int32_t n_gen;        /* series: generators */
+  int32_t unit_slip;    /* parallel: no slipping clutch and slip_factor exactly 1 (x * 1 = x) */
+} hk_shape;
+
+static inline hk_shape hev__shape_of(const hev__column *c, int32_t kind) {
+  hk_shape sh;
+  sh.kind = kind;
+  sh.n_in = c->n_in;
+  sh.p2 = c->n_in > 0 && c->in[0].pos == HEV_EM_P2;
+  sh.n_p3 = c->n_p3;
+  sh.n_out = c->n_out;
+  sh.n_gen = c->n_gen;
+  sh.unit_slip = !c->slip && c->slip_factor == 1.0;
+  return sh;
 }
 #endif
 
@@ -59,6 +87,7 @@ static inline int hev__planned(int32_t kind) {
 #define MTRUE 1
 #define MFALSE 0
 #define ANY(m) (m)
+#define PICK(m, a, b) ((m) ? (a) : (b))
 #define OP(stmt) \
   do {           \
     if (op) {    \
@@ -90,6 +119,7 @@ static inline int hev__planned(int32_t kind) {
 #define MTRUE hev__true()
 #define MFALSE hev__false()
 #define ANY(m) hev__any(m)
+#define PICK(m, a, b) hev__pick_lanes((m), (a), (b))
 #define OP(stmt) \
   do {           \
   } while (0)
@@ -107,6 +137,7 @@ static inline int hev__planned(int32_t kind) {
 typedef struct FN(hk_cand) {
   M feasible, preferred;
   V fuel_g_per_s, ice_power_W, sum_el_W, battery_power_W, battery_chem_W;
+  V fuel_map_g_per_s; /* the map's fuel rate before the cold-start factor (0 without fuel) */
   int32_t ice_on, gear; /* the column's (series: set per candidate, one lane) */
 } FN(hk_cand);
 
@@ -115,6 +146,7 @@ HOT void FN(cand_init)(FN(hk_cand) *restrict r, const hev__column *c) {
   r->ice_on = 0;
   r->gear = c->gear;
   r->fuel_g_per_s = r->sum_el_W = r->battery_power_W = r->battery_chem_W = r->ice_power_W = SPLAT(0.0);
+  r->fuel_map_g_per_s = SPLAT(0.0);
 }
 
 /* Grid cell j (at most j_max) and the weight b within it of coordinate y
@@ -160,7 +192,7 @@ HOT V FN(em_el)(const hev__em *em, const hev__em_row *r, V T) {
   M pos = GT(P, 0.0), nonzero = NE(P, 0.0); /* 0 and NaN give 0 */
   if (!ANY(nonzero)) return SPLAT(0.0); /* no lane has power (an idle machine): no look-up */
   V eta = FN(em_eff)(em, r, T);
-  V el = SEL(pos, P / eta, P * eta);
+  V el = PICK(pos, P / eta, P * eta);
   return SEL(AND(nonzero, FINITE(el)), el, SPLAT(0.0));
 }
 
@@ -174,8 +206,8 @@ HOT V FN(ice_fuel)(const hev__ice *ice, const hev__ice_row *row, V T) {
   V f = FN(bilinear)(row->lo, row->hi, row->a, j, b);
   /* below torque0: the Willans line to 0 g/s at the drag torque (nested,
    * so that one lane divides only when it is there) */
-  f = SEL(GE(T, ice->torque0_Nm), f,
-          SEL(GT(T, row->drag_Nm), row->fuel_lo_g_per_s * (T - row->drag_Nm) / row->willans_span_Nm, SPLAT(0.0)));
+  f = PICK(GE(T, ice->torque0_Nm), f,
+           SEL(GT(T, row->drag_Nm), row->fuel_lo_g_per_s * (T - row->drag_Nm) / row->willans_span_Nm, SPLAT(0.0)));
   return MAX(f, 0.0); /* also maps NaN to 0 */
 }
 
@@ -220,8 +252,8 @@ HOT V FN(spread)(const hev__em_node *list, int32_t n, V need, V *given, V absorb
 }
 
 /* hev__wheel_side_power and hev__engine_side_power. */
-HOT V FN(wheel_side)(V p, double eta) { return SEL(GE(p, 0.0), p * eta, p / eta); }
-HOT V FN(engine_side)(V p, double eta) { return SEL(GE(p, 0.0), p / eta, p * eta); }
+HOT V FN(wheel_side)(V p, double eta) { return PICK(GE(p, 0.0), p * eta, p / eta); }
+HOT V FN(engine_side)(V p, double eta) { return PICK(GE(p, 0.0), p / eta, p * eta); }
 
 /* The ICE at the column's speed w and torque T (power p), fuel from the
  * column's map row; infeasible above full load, not preferred within the
@@ -231,7 +263,9 @@ HOT void FN(ice_put)(const hev__powertrain *pt, const hev__column *c, double w, 
                      FN(hk_cand) *restrict r OPARG) {
   r->ice_on = 1;
   r->ice_power_W = p;
-  r->fuel_g_per_s = SEL(fuel_cut, SPLAT(0.0), c->fuel_factor * FN(ice_fuel)(&pt->ice, &c->row, T));
+  V fuel_map = FN(ice_fuel)(&pt->ice, &c->row, T);
+  r->fuel_map_g_per_s = SEL(fuel_cut, SPLAT(0.0), fuel_map); /* kept by a search's memo */
+  r->fuel_g_per_s = SEL(fuel_cut, SPLAT(0.0), c->fuel_factor * fuel_map);
   r->feasible = ANDNOT(r->feasible, GT(T, c->t_lim));
   OP(op->ice_speed_radps = w; op->ice_torque_Nm = T; op->ice_power_W = p; op->fuel_cut = fuel_cut != 0);
   (void)w;
@@ -262,7 +296,7 @@ HOT void FN(battery)(const hev__powertrain *pt, const hev__hybrid_step *hs, FN(h
   M within = AND(AND(AND(GE(U, bat->lim_v_lo), LE(U, bat->lim_v_hi)), AND(GE(I_, bat->lim_i_lo), LE(I_, bat->lim_i_hi))),
                  AND(GE(p, bat->lim_p_lo), LE(p, bat->lim_p_hi)));
   M ok = ANDNOT(ANDNOT(ANDNOT(AND(finite, within), beyond), GT(p, hs->p_dis_lim_W)), GT(-p, hs->p_chg_lim_W));
-  r->battery_chem_W = SEL(finite, SEL(beyond, ocv * (ocv / (2.0 * r0)), ocv * I_), SPLAT(0.0));
+  r->battery_chem_W = SEL(finite, PICK(beyond, ocv * (ocv / (2.0 * r0)), ocv * I_), SPLAT(0.0));
   r->feasible = AND(r->feasible, ok);
   r->preferred = AND(r->preferred, r->feasible);
   OP(op->loss_dcdc_W = hs->dcdc_loss_W; op->battery_current_A = finite ? (beyond ? ocv / (2.0 * r0) : I_) : 0.0;
@@ -351,13 +385,13 @@ typedef struct FN(hk_plan) {
 
 /* The output machines (P3 at the final-drive input, then P4 at the wheels)
  * fill what the final-drive input lacks after p_given arrives there. */
-HOT void FN(output_side)(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, V p_given,
-                         V absorb, V *given, FN(hk_cand) *restrict r OPARG) {
+HOT void FN(output_side)(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, hk_shape sh,
+                         V p_given, V absorb, V *given, FN(hk_cand) *restrict r OPARG) {
   double p_w = hs->demand.power_W, p_fd_in = hs->p_fd_in_W;
-  V fd_left = FN(spread)(c->out, c->n_p3, p_fd_in - p_given, given, absorb);
+  V fd_left = FN(spread)(c->out, sh.n_p3, p_fd_in - p_given, given, absorb);
   V fd_in = p_fd_in - fd_left;
   V fd_out = FN(wheel_side)(fd_in, pt->fd.efficiency);
-  V wheel_left = FN(spread)(c->out + c->n_p3, c->n_out - c->n_p3, p_w - fd_out, given + c->n_p3, absorb);
+  V wheel_left = FN(spread)(c->out + sh.n_p3, sh.n_out - sh.n_p3, p_w - fd_out, given + sh.n_p3, absorb);
   r->feasible = ANDNOT(r->feasible, GT(wheel_left, 1e-6)); /* more than everything can give */
   /* in traction, power the machines cannot absorb would go to the friction
    * brakes: not an operating point anyone would choose, and not feasible */
@@ -370,8 +404,8 @@ HOT void FN(output_side)(const hev__powertrain *pt, const hev__hybrid_step *hs, 
 /* The ICE in the column's gear at crank power p_ice; machines fill the rest
  * (input side P2, P1, P0 first, then P3, P4). fuel_cut: the ICE dragged.
  * Slots: the input side's machines, then the output side's. */
-HOT void FN(parallel_plan)(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, V p_ice,
-                           M fuel_cut, V absorb, FN(hk_plan) *restrict pl, FN(hk_cand) *restrict r OPARG) {
+HOT void FN(parallel_plan)(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, hk_shape sh,
+                           V p_ice, M fuel_cut, V absorb, FN(hk_plan) *restrict pl, FN(hk_cand) *restrict r OPARG) {
   double slip_factor = c->slip_factor; /* the clutch passes torque: power scales with speed */
   V T = p_ice * c->inv_w_ice;
   FN(ice_put)(pt, c, c->w_ice, T, p_ice, fuel_cut, r OPPASS);
@@ -379,53 +413,53 @@ HOT void FN(parallel_plan)(const hev__powertrain *pt, const hev__hybrid_step *hs
   /* Input side: P2 at w_in, P1 and P0 on the crank (their power passes the
    * clutch), against the demand at the gearbox input. */
   const hev__em_node *in_list = c->in;
-  int32_t n_in = c->n_in;
+  int32_t n_in = sh.n_in;
   V *given_in = pl->given;
-  V left = hs->p_gb_in_W[c->gear - 1] - p_ice * slip_factor;
+  V left = hs->p_gb_in_W[c->gear - 1] - (sh.unit_slip ? p_ice : p_ice * slip_factor);
   V crank_sum = p_ice; /* power on the crank so far */
   for (int32_t i = 0; i < n_in; i++) {
-    int on_crank = in_list[i].pos != HEV_EM_P2;
-    double f = on_crank ? slip_factor : 1.0;
+    int on_crank = !(sh.p2 && i == 0);
+    /* x / 1 = x exactly: skipped */
+    int scaled = on_crank && !sh.unit_slip && slip_factor != 1.0;
     V ask = left;
-    if (f != 1.0) ask = left / f; /* x / 1 = x exactly: skipped */
+    if (scaled) ask = left / slip_factor;
     /* A slipping clutch passes torque from the faster crank to the gearbox
      * only: the crank machines may take the ICE's power, never the
      * wheels' (that would create energy in the clutch). */
-    if (on_crank && c->slip) ask = SEL(LT(ask, -crank_sum), -crank_sum, ask);
+    if (on_crank && !sh.unit_slip && c->slip) ask = SEL(LT(ask, -crank_sum), -crank_sum, ask);
     V got;
     FN(spread)(&in_list[i], 1, ask, &got, absorb);
     given_in[i] = got;
     if (on_crank) crank_sum = crank_sum + got;
-    if (f != 1.0)
-      left = (left / f - got) * f;
+    if (scaled)
+      left = (left / slip_factor - got) * slip_factor;
     else
       left = left - got;
   }
   V crank = p_ice;
   for (int32_t i = 0; i < n_in; i++)
-    if (in_list[i].pos != HEV_EM_P2) crank = crank + given_in[i];
-  V gb_in = crank * slip_factor;
-  for (int32_t i = 0; i < n_in; i++)
-    if (in_list[i].pos == HEV_EM_P2) gb_in = gb_in + given_in[i];
+    if (!(sh.p2 && i == 0)) crank = crank + given_in[i];
+  V gb_in = sh.unit_slip ? crank : crank * slip_factor;
+  if (sh.p2 && n_in > 0) gb_in = gb_in + given_in[0];
   V gb_out = FN(wheel_side)(gb_in, pt->gb.efficiency);
   OP(op->clutch_slip = c->slip; op->loss_clutch_W = crank - crank * slip_factor; op->loss_gearbox_W = gb_in - gb_out);
-  FN(output_side)(pt, hs, c, gb_out, absorb, pl->given + n_in, r OPPASS);
+  FN(output_side)(pt, hs, c, sh, gb_out, absorb, pl->given + n_in, r OPPASS);
 }
 
 /* The ICE at the column's speed and power p_ice driving the generators on
  * its shaft (the slots). */
-HOT void FN(series_plan)(const hev__powertrain *pt, const hev__column *c, V p_ice, FN(hk_plan) *restrict pl,
-                         FN(hk_cand) *restrict r OPARG) {
+HOT void FN(series_plan)(const hev__powertrain *pt, const hev__column *c, hk_shape sh, V p_ice,
+                         FN(hk_plan) *restrict pl, FN(hk_cand) *restrict r OPARG) {
   V T = p_ice * c->inv_w_ice;
   FN(ice_put)(pt, c, c->w_ice, T, p_ice, MFALSE, r OPPASS);
   FN(ice_reserve)(c, T, r);
-  V left = FN(spread)(c->gen, c->n_gen, -p_ice, pl->given, SPLAT(1.0));
+  V left = FN(spread)(c->gen, sh.n_gen, -p_ice, pl->given, SPLAT(1.0));
   r->feasible = ANDNOT(r->feasible, LT(left, -1e-6)); /* the generators cannot take the ICE's power */
 }
 
 /* Slots: the planetary machine, then the output machines. */
-HOT void FN(split_plan)(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, V T_ice,
-                        FN(hk_plan) *restrict pl, FN(hk_cand) *restrict r OPARG) {
+HOT void FN(split_plan)(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, hk_shape sh,
+                        V T_ice, FN(hk_plan) *restrict pl, FN(hk_cand) *restrict r OPARG) {
   FN(ice_put)(pt, c, c->w_ice, T_ice, T_ice * c->w_ice, MFALSE, r OPPASS);
   FN(ice_reserve)(c, T_ice, r);
   /* The planetary machine: speed by eq. 6 (looked up with the column),
@@ -433,26 +467,26 @@ HOT void FN(split_plan)(const hev__powertrain *pt, const hev__hybrid_step *hs, c
   pl->t_pla = T_ice * c->pla_k;
   /* The ring gives tau / (1 + tau) T_ICE at the final-drive input; the
    * output machines fill the rest. */
-  FN(output_side)(pt, hs, c, T_ice * c->ring_k, SPLAT(1.0), pl->given + 1, r OPPASS);
+  FN(output_side)(pt, hs, c, sh, T_ice * c->ring_k, SPLAT(1.0), pl->given + 1, r OPPASS);
 }
 
 /* Slots of a column of these kinds. */
-HOT int32_t FN(n_slots)(const hev__column *c, int32_t kind) {
-  return kind == HEV__COL_SERIES ? c->n_gen : kind == HEV__COL_SPLIT ? 1 + c->n_out : c->n_in + c->n_out;
+HOT int32_t FN(n_slots)(hk_shape sh) {
+  return sh.kind == HEV__COL_SERIES ? sh.n_gen : sh.kind == HEV__COL_SPLIT ? 1 + sh.n_out : sh.n_in + sh.n_out;
 }
 
 /* Slot s of the plan: its machine's eq. 1 and limits. */
-HOT void FN(slot)(const hev__powertrain *pt, const hev__column *c, int32_t kind, int32_t s, const FN(hk_plan) *restrict pl,
-                  FN(hk_cand) *restrict r OPARG) {
-  if (kind == HEV__COL_SERIES) {
+HOT void FN(slot)(const hev__powertrain *pt, const hev__column *c, hk_shape sh, int32_t s,
+                  const FN(hk_plan) *restrict pl, FN(hk_cand) *restrict r OPARG) {
+  if (sh.kind == HEV__COL_SERIES) {
     FN(em_set)(pt, &c->gen[s], pl->given[s], r OPPASS);
-  } else if (kind == HEV__COL_SPLIT) {
+  } else if (sh.kind == HEV__COL_SPLIT) {
     if (s == 0)
       FN(em_put)(pt, HEV_EM_P2_PLA, &c->pla_row, pl->t_pla, c->pla_row.w * pl->t_pla, r OPPASS);
     else
       FN(em_set)(pt, &c->out[s - 1], pl->given[s], r OPPASS);
   } else {
-    FN(em_set)(pt, s < c->n_in ? &c->in[s] : &c->out[s - c->n_in], pl->given[s], r OPPASS);
+    FN(em_set)(pt, s < sh.n_in ? &c->in[s] : &c->out[s - sh.n_in], pl->given[s], r OPPASS);
   }
 }
 
@@ -479,5 +513,6 @@ HOT void FN(slot)(const hev__powertrain *pt, const hev__column *c, int32_t kind,
 #undef MTRUE
 #undef MFALSE
 #undef ANY
+#undef PICK
 #undef SPLAT_ANY
 #undef FINITE

@@ -11,6 +11,7 @@
 #include "powertrain/powertrain.h"
 
 _Static_assert(HEV__LEVEL_BLOCK % HEV__LANES == 0, "the arrays hold whole blocks of lanes");
+_Static_assert(HEV__LANES == 4, "a memo's record is in blocks of four (hev__cand_block)");
 
 #define HK_LANES HEV__LANES
 #include "powertrain/column_kernel.h"
@@ -18,16 +19,27 @@ _Static_assert(HEV__LEVEL_BLOCK % HEV__LANES == 0, "the arrays hold whole blocks
 
 enum { LANES = HEV__LANES };
 
+/* The shapes compiled with constants: P2 and a belt or crank machine
+ * (parallel, in gear, traction and overrun), a belt machine alone, and the
+ * power split's and the series drive's columns with one machine each side. */
+#define SHAPE_LIST                                   \
+  SHAPE(HEV__COL_PARALLEL, 2, 1, 0, 0, 0, 1)         \
+  SHAPE(HEV__COL_PARALLEL, 1, 0, 0, 0, 0, 1)         \
+  SHAPE(HEV__COL_OVERRUN, 2, 1, 0, 0, 0, 1)          \
+  SHAPE(HEV__COL_OVERRUN, 1, 0, 0, 0, 0, 1)          \
+  SHAPE(HEV__COL_SPLIT, 0, 0, 1, 1, 0, 1)            \
+  SHAPE(HEV__COL_SERIES, 0, 0, 0, 0, 1, 1)
+
 /* The plan of candidates l .. l + LANES - 1 of column c (a planned kind;
  * lanes past the column's end are harmless: the look-ups are clamped, the
  * results not read). Each lane's inputs are those eval_1 computes. */
-HOT void plan_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, int32_t kind, int32_t l,
+HOT void plan_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, hk_shape sh, int32_t l,
                 hk_plan_v *restrict pl, hk_cand_v *restrict r, int32_t *gear) {
   double n_power_1 = (double)(pt->n_ice_power - 1);
   hev__vd level = hev__iota(l);
   cand_init_v(r, c);
   for (int k = 0; k < LANES; k++) gear[k] = c->gear;
-  switch (kind) {
+  switch (sh.kind) {
   case HEV__COL_SERIES: {
     double kk[LANES], sum_el[LANES];
     int32_t feasible[LANES];
@@ -41,11 +53,11 @@ HOT void plan_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
     }
     r->feasible = hev__mask(feasible);
     r->sum_el_W = hev__load(sum_el);
-    series_plan_v(pt, c, c->t_max * c->w_ice * (hev__load(kk) / n_power_1), pl, r);
+    series_plan_v(pt, c, sh, c->t_max * c->w_ice * (hev__load(kk) / n_power_1), pl, r);
     break;
   }
   case HEV__COL_PARALLEL:
-    parallel_plan_v(pt, hs, c, c->p_max * level / n_power_1, hev__false(), hev__splat(1.0), pl, r);
+    parallel_plan_v(pt, hs, c, sh, c->p_max * level / n_power_1, hev__false(), hev__splat(1.0), pl, r);
     break;
   case HEV__COL_OVERRUN: {
     double p_ice[LANES], absorb[LANES];
@@ -56,15 +68,18 @@ HOT void plan_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
       p_ice[k] = cut[k] ? c->p_drag : 0.0;
       absorb[k] = 1.0 - (double)lk / (double)(HEV__HYBRID_REGEN_LEVELS - 1);
     }
-    parallel_plan_v(pt, hs, c, hev__load(p_ice), hev__mask(cut), hev__load(absorb), pl, r);
+    parallel_plan_v(pt, hs, c, sh, hev__load(p_ice), hev__mask(cut), hev__load(absorb), pl, r);
     break;
   }
-  default: split_plan_v(pt, hs, c, c->t_max * (level / n_power_1), pl, r); break;
+  default: split_plan_v(pt, hs, c, sh, c->t_max * (level / n_power_1), pl, r); break;
   }
 }
 
-/* The lanes' results into the arrays at l. */
-HOT void put_v(const hk_cand_v *restrict r, int32_t l, const hev__cand_soa *out) {
+/* The lanes' results into the arrays at l; mech_f and mech_p: feasible and
+ * within the reserve before the battery's answer. */
+HOT void put_v(const hk_cand_v *restrict r, hev__vm mech_f, hev__vm mech_p, int32_t l, const hev__cand_soa *out) {
+  hev__store_flags2(out->mech + l, mech_f, mech_p);
+  hev__store(out->fuel_map_g_per_s + l, r->fuel_map_g_per_s);
   hev__store_flags(out->feasible + l, r->feasible);
   hev__store_flags(out->preferred + l, hev__and(r->preferred, r->feasible)); /* a block left out early too */
   hev__store(out->fuel_g_per_s + l, r->fuel_g_per_s);
@@ -86,30 +101,48 @@ size_t LANE_ENTRY(hev__hybrid_lane_bytes)(const hev__powertrain *pt) {
   return blocks * sizeof(lane_block) + 64; /* and room to align */
 }
 
+/* A planned column (n >= 2 candidates) stage by stage: the plans, each
+ * machine, the battery. Each loop is short and its iterations independent,
+ * so that the divisions, square roots and look-ups of one block overlap
+ * with the next block's instead of waiting on each other. A block whose
+ * lanes are all infeasible already skips the later stages: feasibility only
+ * goes down, and the optimiser reads nothing else of an infeasible
+ * candidate. */
+HOT void planned_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, hk_shape sh,
+                   const hev__cand_soa *out) {
+  lane_block *w = (lane_block *)(((uintptr_t)out->lanes + 63) & ~(uintptr_t)63);
+  int32_t nb = (c->n_levels + LANES - 1) / LANES, slots = n_slots_v(sh);
+  for (int32_t b = 0; b < nb; b++) plan_v(pt, hs, c, sh, b * LANES, &w[b].plan, &w[b].r, out->gear + b * LANES);
+  for (int32_t s = 0; s < slots; s++)
+    for (int32_t b = 0; b < nb; b++)
+      if (hev__any(w[b].r.feasible)) slot_v(pt, c, sh, s, &w[b].plan, &w[b].r);
+  for (int32_t b = 0; b < nb; b++) {
+    hev__vm mech_f = w[b].r.feasible, mech_p = w[b].r.preferred;
+    if (hev__any(mech_f)) {
+      bus_v(pt, hs, &w[b].r);
+      battery_v(pt, hs, &w[b].r);
+    }
+    put_v(&w[b].r, mech_f, mech_p, b * LANES, out);
+  }
+}
+
+/* planned_v compiled for the shapes of common layouts, with the shape's
+ * counts as constants (the same operations in the same order: the same
+ * bits); any other shape runs the general instance. */
+#define SHAPE(K, N_IN, P2, N_P3, N_OUT, N_GEN, UNIT)                                                              \
+  if (sh.kind == (K) && sh.n_in == (N_IN) && sh.p2 == (P2) && sh.n_p3 == (N_P3) && sh.n_out == (N_OUT) &&          \
+      sh.n_gen == (N_GEN) && sh.unit_slip == (UNIT)) {                                                              \
+    planned_v(pt, hs, c, (hk_shape){(K), (N_IN), (P2), (N_P3), (N_OUT), (N_GEN), (UNIT)}, out);                   \
+    return 1;                                                                                                        \
+  }
+
 int LANE_ENTRY(hev__hybrid_eval_column)(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
                                  const hev__cand_soa *out) {
   int32_t n = c->n_levels, kind = c->kind;
   if (hev__planned(kind) && n >= 2) {
-    /* Stage by stage over the column: the plans, each machine, the battery.
-     * Each loop is short and its iterations independent, so that the
-     * divisions, square roots and look-ups of one block overlap with the
-     * next block's instead of waiting on each other. A block whose lanes
-     * are all infeasible already skips the later stages: feasibility only
-     * goes down, and the optimiser reads nothing else of an infeasible
-     * candidate. */
-    lane_block *w = (lane_block *)(((uintptr_t)out->lanes + 63) & ~(uintptr_t)63);
-    int32_t nb = (n + LANES - 1) / LANES, slots = n_slots_v(c, kind);
-    for (int32_t b = 0; b < nb; b++) plan_v(pt, hs, c, kind, b * LANES, &w[b].plan, &w[b].r, out->gear + b * LANES);
-    for (int32_t s = 0; s < slots; s++)
-      for (int32_t b = 0; b < nb; b++)
-        if (hev__any(w[b].r.feasible)) slot_v(pt, c, kind, s, &w[b].plan, &w[b].r);
-    for (int32_t b = 0; b < nb; b++) {
-      if (hev__any(w[b].r.feasible)) {
-        bus_v(pt, hs, &w[b].r);
-        battery_v(pt, hs, &w[b].r);
-      }
-      put_v(&w[b].r, b * LANES, out);
-    }
+    hk_shape sh = hev__shape_of(c, kind);
+    SHAPE_LIST
+    planned_v(pt, hs, c, sh, out);
     return 1;
   }
   if (kind == HEV__COL_ELECTRIC && n >= 2) { /* braking: the regeneration levels */
@@ -119,11 +152,42 @@ int LANE_ENTRY(hev__hybrid_eval_column)(const hev__powertrain *pt, const hev__hy
       traction_v(pt, hs, c, 1.0 - hev__iota(l) / (double)(n - 1), &r);
       spin_v(c, &r);
       bus_v(pt, hs, &r);
+      hev__vm mech_f = r.feasible, mech_p = r.preferred;
       battery_v(pt, hs, &r);
-      put_v(&r, l, out);
+      put_v(&r, mech_f, mech_p, l, out);
       for (int k = 0; k < LANES; k++) out->gear[l + k] = c->gear;
     }
     return 1;
   }
   return 0; /* one candidate, or at rest: the scalar code */
+}
+
+/* hev__hybrid_replay_column in lanes: the record's blocks of four (it
+ * holds whole blocks: the lanes past the column's end are never read), the
+ * battery as in planned_v (a block with no lane feasible before it is out). */
+int LANE_ENTRY(hev__hybrid_replay_column)(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                                          const hev__cand_record *rec, const hev__cand_soa *out) {
+  int32_t n = rec->n_levels;
+  hev__vd factor = hev__splat(c->fuel_factor);
+  for (int32_t l = 0; l < n; l += LANES) {
+    const hev__cand_block *blk = &rec->blocks[l / LANES];
+    /* the records are read in the order the first run wrote them: ahead
+     * is what comes next (this column's or the next one's) */
+    __builtin_prefetch((const char *)blk + 1024);
+    __builtin_prefetch((const char *)blk + 1088);
+    hk_cand_v r;
+    hev__vm mech_f = hev__mask_bit(blk->mech, 1), mech_p = hev__mask_bit(blk->mech, 2);
+    r.feasible = mech_f;
+    r.preferred = mech_p;
+    r.battery_power_W = hev__load(blk->battery_power_W);
+    r.battery_chem_W = hev__splat(0.0);
+    if (hev__any(mech_f)) battery_v(pt, hs, &r);
+    r.fuel_map_g_per_s = hev__load(blk->fuel_map_g_per_s);
+    r.fuel_g_per_s = factor * r.fuel_map_g_per_s;
+    r.ice_power_W = hev__load(blk->ice_power_W);
+    put_v(&r, mech_f, mech_p, l, out);
+    __m128i g = _mm_srai_epi32(_mm_loadu_si128((const __m128i *)(const void *)blk->mech), 2);
+    _mm_storeu_si128((__m128i *)(void *)(out->gear + l), g);
+  }
+  return 1;
 }

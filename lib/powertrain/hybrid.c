@@ -341,6 +341,7 @@ int32_t hev__hybrid_columns(const hev__powertrain *pt, const hev__demand *d, dou
 HOT void eval_1(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, int32_t kind,
                 int32_t level, hk_cand_1 *r, hev__op *op) {
   double n_power_1 = (double)(pt->n_ice_power - 1);
+  hk_shape sh = hev__shape_of(c, kind);
   hk_plan_1 pl;
   cand_init_1(r, c);
   if (kind == HEV__COL_SERIES) {
@@ -350,7 +351,7 @@ HOT void eval_1(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
     r->feasible = t->feasible != 0;
     r->gear = t->gear;
     r->sum_el_W = t->sum_el_W;
-    series_plan_1(pt, c, c->t_max * c->w_ice * ((double)k / n_power_1), &pl, r, op);
+    series_plan_1(pt, c, sh, c->t_max * c->w_ice * ((double)k / n_power_1), &pl, r, op);
   } else {
     if (op) op_init(op, c->mode);
     switch (kind) {
@@ -361,23 +362,23 @@ HOT void eval_1(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
       spin_1(c, r, op);
       break;
     case HEV__COL_PARALLEL:
-      parallel_plan_1(pt, hs, c, c->p_max * (double)level / n_power_1, 0, 1.0, &pl, r, op);
+      parallel_plan_1(pt, hs, c, sh, c->p_max * (double)level / n_power_1, 0, 1.0, &pl, r, op);
       break;
     case HEV__COL_OVERRUN: {
       int32_t l = c->fuel_cut_ok ? level / 2 : level;
       int cut = c->fuel_cut_ok && level % 2;
-      parallel_plan_1(pt, hs, c, cut ? c->p_drag : 0.0, cut,
+      parallel_plan_1(pt, hs, c, sh, cut ? c->p_drag : 0.0, cut,
                       1.0 - (double)l / (double)(HEV__HYBRID_REGEN_LEVELS - 1), &pl, r, op);
       break;
     }
-    case HEV__COL_SPLIT: split_plan_1(pt, hs, c, c->t_max * ((double)level / n_power_1), &pl, r, op); break;
+    case HEV__COL_SPLIT: split_plan_1(pt, hs, c, sh, c->t_max * ((double)level / n_power_1), &pl, r, op); break;
     default: r->feasible = 0; break;
     }
   }
   /* the search (op NULL) reads nothing else of an infeasible candidate:
    * its machines are left out */
   if (hev__planned(kind) && (op || r->feasible))
-    for (int32_t s = 0; s < n_slots_1(c, kind); s++) slot_1(pt, c, kind, s, &pl, r, op);
+    for (int32_t s = 0; s < n_slots_1(sh); s++) slot_1(pt, c, sh, s, &pl, r, op);
   bus_1(pt, hs, r);
 }
 
@@ -412,6 +413,8 @@ size_t hev__hybrid_lane_bytes(const hev__powertrain *pt) {
       eval_1(pt, hs, c, KIND, l, &r, NULL);     \
       out->feasible[l] = r.feasible != 0;       \
       out->preferred[l] = r.preferred != 0;     \
+      out->mech[l] = out->feasible[l] | out->preferred[l] << 1; \
+      out->fuel_map_g_per_s[l] = r.fuel_map_g_per_s; \
       out->gear[l] = r.gear;                    \
       out->fuel_g_per_s[l] = r.fuel_g_per_s;    \
       out->ice_power_W[l] = r.ice_power_W;      \
@@ -423,7 +426,7 @@ void hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *
                              const hev__cand_soa *out) {
   int32_t n = c->n_levels, kind = c->kind;
   if (c->dead) { /* every candidate infeasible, known from the column (column_dead) */
-    for (int32_t l = 0; l < n; l++) out->feasible[l] = out->preferred[l] = 0;
+    for (int32_t l = 0; l < n; l++) out->feasible[l] = out->preferred[l] = out->mech[l] = 0;
     return;
   }
 #if HEVSIM_HAVE_AVX2
@@ -438,7 +441,7 @@ void hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *
     SCALAR_LOOP(HEV__COL_SERIES);
     SCALAR_LOOP(HEV__COL_SPLIT);
   default:
-    for (int32_t l = 0; l < n; l++) out->feasible[l] = out->preferred[l] = 0;
+    for (int32_t l = 0; l < n; l++) out->feasible[l] = out->preferred[l] = out->mech[l] = 0;
     return;
   }
   /* The battery for the whole column in a loop of its own: its square root
@@ -452,6 +455,36 @@ void hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *
     r.feasible = 1;
     r.preferred = out->preferred[l] != 0;
     r.battery_power_W = out->battery_power_W[l];
+    battery_1(pt, hs, &r, NULL);
+    out->battery_chem_W[l] = r.battery_chem_W;
+    out->feasible[l] = r.feasible != 0;
+    out->preferred[l] = r.preferred != 0;
+  }
+}
+
+void hev__hybrid_replay_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                               const hev__cand_record *rec, const hev__cand_soa *out) {
+#if HEVSIM_HAVE_AVX2
+  if (pt->lanes == 4 && hev__hybrid_replay_column_avx2(pt, hs, c, rec, out)) return;
+#endif
+  for (int32_t l = 0; l < rec->n_levels; l++) { /* the battery as in hev__hybrid_eval_column */
+    const hev__cand_block *blk = &rec->blocks[l / 4];
+    int32_t q = l % 4, m = blk->mech[q];
+    double bp = blk->battery_power_W[q];
+    out->mech[l] = m & 3;
+    out->gear[l] = m >> 2;
+    out->fuel_map_g_per_s[l] = blk->fuel_map_g_per_s[q];
+    out->fuel_g_per_s[l] = c->fuel_factor * blk->fuel_map_g_per_s[q];
+    out->ice_power_W[l] = blk->ice_power_W[q];
+    out->battery_power_W[l] = bp;
+    if (!(m & 1)) {
+      out->feasible[l] = out->preferred[l] = 0;
+      continue;
+    }
+    hk_cand_1 r;
+    r.feasible = 1;
+    r.preferred = (m & 2) != 0;
+    r.battery_power_W = bp;
     battery_1(pt, hs, &r, NULL);
     out->battery_chem_W[l] = r.battery_chem_W;
     out->feasible[l] = r.feasible != 0;

@@ -40,6 +40,16 @@ HEV__LANE_FN void hev__store_flags(int32_t *f, hev__vm m) {
   _mm_storeu_si128((__m128i *)(void *)f, _mm256_cvtpd_epi32(_mm256_and_pd(m, _mm256_set1_pd(1.0))));
 }
 HEV__LANE_FN void hev__store(double *x, hev__vd v) { _mm256_storeu_pd(x, v); }
+/* f[k] = (a lane k) | (b lane k) << 1 */
+HEV__LANE_FN void hev__store_flags2(int32_t *f, hev__vm a, hev__vm b) {
+  __m256d v = _mm256_add_pd(_mm256_and_pd(a, _mm256_set1_pd(1.0)), _mm256_and_pd(b, _mm256_set1_pd(2.0)));
+  _mm_storeu_si128((__m128i *)(void *)f, _mm256_cvtpd_epi32(v));
+}
+/* masks from bit `bit` of f[0 .. 3] */
+HEV__LANE_FN hev__vm hev__mask_bit(const int32_t *f, int32_t bit) {
+  __m128i b = _mm_and_si128(_mm_loadu_si128((const __m128i *)(const void *)f), _mm_set1_epi32(bit));
+  return _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm_cmpeq_epi32(b, _mm_set1_epi32(bit))));
+}
 HEV__LANE_FN int hev__mask_bits(hev__vm m) { return _mm256_movemask_pd(m); } /* bit k: lane k */
 HEV__LANE_FN int hev__any(hev__vm m) { return _mm256_movemask_pd(m) != 0; }
 HEV__LANE_FN hev__vm hev__true(void) { return _mm256_castsi256_pd(_mm256_set1_epi32(-1)); }
@@ -59,6 +69,14 @@ HEV__LANE_FN hev__vm hev__andnot(hev__vm a, hev__vm b) { return _mm256_andnot_pd
 HEV__LANE_FN hev__vm hev__or(hev__vm a, hev__vm b) { return _mm256_or_pd(a, b); }
 /* m ? a : b */
 HEV__LANE_FN hev__vd hev__sel(hev__vm m, hev__vd a, hev__vd b) { return _mm256_blendv_pd(b, a, m); }
+/* m ? a : b with a and b expressions, each evaluated only when some lane
+ * takes it (a macro: a function would evaluate both) */
+#define hev__pick_lanes(m, a, b)                                                                       \
+  __extension__({                                                                                    \
+    hev__vm pick_m_ = (m);                                                                           \
+    int pick_bits_ = _mm256_movemask_pd(pick_m_);                                                    \
+    pick_bits_ == 0xF ? (a) : pick_bits_ == 0 ? (b) : hev__sel(pick_m_, (a), (b));                   \
+  })
 HEV__LANE_FN hev__vd hev__sqrt(hev__vd x) { return _mm256_sqrt_pd(x); }
 /* Cell j = min((int)y, j_max) of a coordinate y (>= 0, < 2^31) and the
  * weight y - j within it, as the scalar code computes them. */

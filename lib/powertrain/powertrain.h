@@ -147,8 +147,30 @@ typedef struct hev__cand {
 typedef struct hev__cand_soa {
   int32_t *feasible, *preferred, *gear;
   double *fuel_g_per_s, *battery_power_W, *battery_chem_W, *ice_power_W;
+  /* what does not depend on the battery's state, for a search's memo
+   * (hev__cand_record): mech bit 0 feasible before the battery's answer,
+   * bit 1 within the torque reserve; the map's fuel rate before the
+   * cold-start factor */
+  int32_t *mech;
+  double *fuel_map_g_per_s;
   void *lanes; /* the search's workspace, hev__hybrid_lane_bytes */
 } hev__cand_soa;
+
+/* A column's candidates as far as they do not depend on the battery's
+ * state (SoC, temperature), the ICE's temperature or the controller: the
+ * powertrain's answer to the step's demand, the same in every run of a
+ * cycle (a charge-sustaining search runs it several times;
+ * docs/performance.md). In blocks of four candidates, one stream for the
+ * replay: mech is hev__cand_soa.mech | gear << 2, battery_power_W eq. 7's
+ * terminal power. */
+typedef struct hev__cand_block {
+  double fuel_map_g_per_s[4], ice_power_W[4], battery_power_W[4];
+  int32_t mech[4];
+} hev__cand_block;
+typedef struct hev__cand_record {
+  int32_t n_levels;         /* 0: none recorded */
+  hev__cand_block *blocks;  /* ceil(n_levels / 4) */
+} hev__cand_record;
 
 enum hev__column_kind {
   HEV__COL_STOP = 0,     /* at rest, ICE off: one candidate */
@@ -227,6 +249,15 @@ size_t hev__hybrid_lane_bytes(const hev__powertrain *pt);
 size_t hev__hybrid_lane_bytes_avx2(const hev__powertrain *pt);
 int hev__hybrid_eval_column_avx2(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
                                  const hev__cand_soa *out);
+/* Column c's candidates from its record (the same column of the same
+ * demand, an earlier run) and the battery's answer at this step's state:
+ * the numbers hev__hybrid_eval_column gives (the same code for the
+ * battery, the record's values for the rest). c->fuel_factor must be
+ * finite and > 0 (then fuel_factor * 0 = 0 where the fuel is cut). */
+void hev__hybrid_replay_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                               const hev__cand_record *rec, const hev__cand_soa *out);
+int hev__hybrid_replay_column_avx2(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                                   const hev__cand_record *rec, const hev__cand_soa *out);
 /* Lay out the columns of demand d with the battery at soc over dt_s (room
  * for hev__hybrid_max_columns(pt)); returns how many. ice_fuel_factor (>= 1,
  * 1 when warm) multiplies the ICE map's fuel rate in every candidate: the

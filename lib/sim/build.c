@@ -3,6 +3,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "control/memo.h"
 #include "cycle/cycle.h"
 #include "sim/integrator.h"
 #include "sim/vehicle.h"
@@ -83,6 +84,8 @@ int hev__vehicle_build(struct hev_vehicle *v, const struct hev_spec *s, hev__err
 }
 
 void hev__vehicle_release(struct hev_vehicle *v) {
+  hev__memo_destroy(&v->alloc, v->memo);
+  v->memo = NULL;
   hev__ice_free(&v->pt.ice, &v->alloc);
   for (int32_t p = 0; p < HEV_EM_COUNT; p++)
     if (v->pt.has_em[p]) hev__em_free(&v->pt.em[p], &v->alloc);
@@ -159,7 +162,7 @@ static int build_hybrid(struct hev_vehicle *v, const struct hev_spec *s, hev__er
   v->hstep = hev__calloc(&v->alloc, 1, sizeof *v->hstep);
   size_t n_lev = (size_t)hev__hybrid_max_levels(pt);
   n_lev = (n_lev + HEV__LEVEL_BLOCK - 1) / HEV__LEVEL_BLOCK * HEV__LEVEL_BLOCK; /* the search fills whole blocks */
-  v->cand_mem = hev__calloc(&v->alloc, n_lev, 4 * sizeof(double) + 3 * sizeof(int32_t));
+  v->cand_mem = hev__calloc(&v->alloc, n_lev, 5 * sizeof(double) + 4 * sizeof(int32_t));
   pt->lanes = hev__hybrid_lanes_available();
   size_t lane_bytes = hev__hybrid_lane_bytes(pt);
   v->cand.lanes = lane_bytes ? hev__calloc(&v->alloc, 1, lane_bytes) : NULL;
@@ -170,9 +173,11 @@ static int build_hybrid(struct hev_vehicle *v, const struct hev_spec *s, hev__er
   v->cand.battery_power_W = dbl + n_lev;
   v->cand.battery_chem_W = dbl + 2 * n_lev;
   v->cand.ice_power_W = dbl + 3 * n_lev;
-  int32_t *i32 = (int32_t *)(void *)(dbl + 4 * n_lev);
+  v->cand.fuel_map_g_per_s = dbl + 4 * n_lev;
+  int32_t *i32 = (int32_t *)(void *)(dbl + 5 * n_lev);
   v->cand.feasible = i32;
   v->cand.preferred = i32 + n_lev;
   v->cand.gear = i32 + 2 * n_lev;
+  v->cand.mech = i32 + 3 * n_lev;
   return HEV_OK;
 }

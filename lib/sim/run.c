@@ -5,6 +5,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "control/memo.h"
 #include "procedure/root.h"
 
 int32_t hev__run_phases_per_drive(const struct hev_cycle *c) { return c->n_phases > 0 ? c->n_phases : 1; }
@@ -79,6 +80,7 @@ int hev__run_cycle(struct hev_vehicle *v, const struct hev_cycle *c, const hev__
       double dt, speed, accel, slope;
       size_t at = (size_t)r * (size_t)steps + (size_t)k;
       hev__cycle_step(c, k, &dt, &speed, &accel, &slope);
+      v->memo_step = k; /* every drive of the cycle has the same demand at k */
       if ((st = hev__run_step(v, dt, speed, accel, slope))) {
         hev__err_prefix(&v->err, c->name);
         return st;
@@ -97,6 +99,30 @@ int hev__run_cycle(struct hev_vehicle *v, const struct hev_cycle *c, const hev__
   }
   return HEV_OK;
 }
+
+/* Records of a search's memo at most: a WLTC of the presets needs 6 MiB
+ * (the parallel hybrids) to 52 MiB (the power split's 25 ICE speeds); the
+ * steps beyond are costed in full. The pool is taken, not cleared: with an
+ * allocator that maps pages on first use only the part used is resident.
+ * It stays with the vehicle, so that the next search does not map it
+ * again. */
+#define MEMO_BYTES ((size_t)64 << 20)
+
+void hev__run_memo_open(struct hev_vehicle *v, const struct hev_cycle *c) {
+  int32_t steps = c->n - 1;
+  v->memo_on = 0;
+  if (!v->pt.hybrid) return;
+  if (v->memo && v->memo->cap_steps < steps) { /* a longer cycle than the memo's */
+    hev__memo_destroy(&v->alloc, v->memo);
+    v->memo = NULL;
+  }
+  if (!v->memo) v->memo = hev__memo_create(&v->alloc, steps, MEMO_BYTES);
+  if (!v->memo) return; /* no memory: every step costed in full, the same results */
+  hev__memo_clear(v->memo, steps);
+  v->memo_on = 1;
+}
+
+void hev__run_memo_close(struct hev_vehicle *v) { v->memo_on = 0; }
 
 /* The charge balance of a run at equivalence factor s: g(s) = SoC_end - SoC_start. */
 typedef struct cs_search {

@@ -39,5 +39,13 @@ int hev__run_cycle(struct hev_vehicle *v, const struct hev_cycle *c, const hev__
  * v->cs_runs. The vehicle's last run is one of the search's, not
  * necessarily at the s it keeps. */
 int hev__run_charge_sustain(struct hev_vehicle *v, const struct hev_cycle *c, double tol);
+/* The memo of the runs of cycle c that follow (control/memo.h): a
+ * charge-sustaining search and its final run replay the candidates' parts
+ * that do not depend on the battery's or the ICE's state from the first run
+ * that costed them. Made by the vehicle's first such run (and for a longer
+ * cycle), cleared by the others; without memory for it the runs cost every
+ * step (the same results). hev__run_memo_close stops its use. */
+void hev__run_memo_open(struct hev_vehicle *v, const struct hev_cycle *c);
+void hev__run_memo_close(struct hev_vehicle *v);
 
 #endif /* HEV_SIM_RUN_H */

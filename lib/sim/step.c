@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "control/ecms.h"
+#include "control/memo.h"
 #include "control/optimiser.h"
 #include "sim/integrator.h"
 #include "sim/vehicle.h"
@@ -194,7 +195,10 @@ static int choose(struct hev_vehicle *v, const hev__demand *d, const hev__sup_de
   hev__search_stats stats = {0, 0};
   double cold = hev__ice_cold_fuel_factor(&pt->thermal, v->ice_state.temperature_C); /* the step's start */
   int32_t n = hev__hybrid_columns(pt, d, soc, dt, cold, v->hstep, v->cols);
-  int found = hev__optimise_columns(pt, v->hstep, v->cols, n, sd, id, s / pt->ice.lhv_J_per_g, &v->cand, out, &stats);
+  /* in a charge-sustaining search, the step's record of earlier runs */
+  hev__memo_step *ms = v->memo_on ? hev__memo_step_at(v->memo, v->memo_step, d, v->hstep->dcdc_hv_W, n) : NULL;
+  int found = hev__optimise_columns(pt, v->hstep, v->cols, n, sd, id, s / pt->ice.lhv_J_per_g, &v->cand, v->memo, ms,
+                                    out, &stats);
   *evaluated += stats.candidates;
   *n_feasible = stats.feasible;
   return found;

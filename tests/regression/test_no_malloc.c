@@ -1,5 +1,7 @@
 /* hev_step and hev_run call no allocator at all: not the handle's (the
- * other tests count those), and not the C library's either. This test
+ * other tests count those), and not the C library's either, once a vehicle
+ * has its CVODE workspace and its charge-sustaining memo (made by the
+ * first run that needs them). This test
  * interposes malloc, calloc, realloc and free for the whole process and
  * counts the calls made while vehicles run. Label regression: not run under
  * valgrind, which replaces malloc itself; skipped under AddressSanitizer. */
@@ -89,6 +91,18 @@ static void runs_call_no_allocator(void **state) {
       if (during != 0)
         fail_msg("%s, integrator %d: %ld allocator calls while running", presets[i], (int)integ, during);
       assert_int_equal(sum.integrator, integ);
+    }
+    if (i == 1 || i == 2) {
+      /* a charge-sustaining run: the vehicle's first makes the search's
+       * memo (lib/control/memo.h), the next ones reuse it */
+      hev_run_options o = HEV_RUN_OPTIONS_INIT;
+      o.charge_sustaining = 1;
+      assert_int_equal(hev_run(v, c, &o, &sum, NULL, NULL), HEV_OK);
+      long before = g_calls;
+      assert_int_equal(hev_run(v, c, &o, &sum, NULL, NULL), HEV_OK);
+      long during = g_calls - before;
+      if (during != 0) fail_msg("%s, charge-sustaining: %ld allocator calls while running", presets[i], during);
+      assert_true(sum.cs_runs >= 3);
     }
     hev_vehicle_destroy(v);
     hev_spec_destroy(s);

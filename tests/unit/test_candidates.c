@@ -145,7 +145,7 @@ static void search_equals_full_evaluation_in(int32_t lanes) {
             hev__op best;
             hev__search_stats st;
             int found = hev__optimise_columns(&v->pt, v->hstep, v->cols, n_cols, &sup, &ice, s_per_lhv, &v->cand,
-                                              &best, &st);
+                                              NULL, NULL, &best, &st);
             int32_t brute = hev__optimise(f.ops, all, s_per_lhv);
             assert_true(st.candidates <= all);
             if (mix == 0) assert_int_equal(st.candidates, all);
