@@ -41,6 +41,10 @@ void hev__memo_clear(hev__memo *m, int32_t n_steps) {
   m->used = 0;
 }
 
+int hev__memo_seen(const hev__memo *m, int32_t k) {
+  return m && k >= 0 && k < m->n_steps && m->steps[k].n_cols > 0 && m->steps[k].cols;
+}
+
 hev__memo_step *hev__memo_step_at(hev__memo *m, int32_t k, const hev__demand *d, double dcdc_hv_W, int32_t n_cols) {
   if (!m || k < 0 || k >= m->n_steps || n_cols <= 0) return NULL;
   hev__memo_step *s = &m->steps[k];
@@ -58,8 +62,15 @@ hev__memo_step *hev__memo_step_at(hev__memo *m, int32_t k, const hev__demand *d,
   return s;
 }
 
-void hev__memo_keep(hev__memo *m, hev__memo_step *s, int32_t col, int32_t n_levels, const hev__cand_soa *ws) {
+void hev__memo_keep(hev__memo *m, hev__memo_step *s, int32_t col, int32_t n_levels, int dead,
+                    const hev__cand_soa *ws) {
   if (!s || col < 0 || col >= s->n_cols || n_levels <= 0 || s->cols[col].n_levels) return;
+  if (dead) {
+    s->cols[col].dead = 1;
+    s->cols[col].n_levels = n_levels;
+    m->recorded++;
+    return;
+  }
   /* whole blocks of four (the lanes past the column's end are copied from
    * the search's arrays, which hold whole blocks, and never read) */
   size_t nb = ((size_t)n_levels + 3) / 4;

@@ -43,8 +43,11 @@ void hev__memo_clear(hev__memo *m, int32_t n_steps);
  * visit; NULL if k is outside the memo, the demand is not the one recorded
  * or there is no room. */
 hev__memo_step *hev__memo_step_at(hev__memo *m, int32_t k, const hev__demand *d, double dcdc_hv_W, int32_t n_cols);
-/* Record column col (n_levels candidates, costed into ws) of step s, if
- * there is room. */
-void hev__memo_keep(hev__memo *m, hev__memo_step *s, int32_t col, int32_t n_levels, const hev__cand_soa *ws);
+/* 1 if step k has an entry (a run reached it), whatever its demand. */
+int hev__memo_seen(const hev__memo *m, int32_t k);
+/* Record column col (n_levels candidates, costed into ws; dead: the column
+ * was dead, nothing else is kept) of step s, if there is room. */
+void hev__memo_keep(hev__memo *m, hev__memo_step *s, int32_t col, int32_t n_levels, int dead,
+                    const hev__cand_soa *ws);
 
 #endif /* HEV_CONTROL_MEMO_H */

@@ -59,24 +59,39 @@ static void offer(pick *p, int32_t col, int32_t level, double cost, double ice_s
  * the same for every candidate, so the column's best of each pass is the
  * first of least cost (at equal cost the higher gear, as better_key); only
  * it is offered to the pass: the same choice as offering every candidate
- * in turn, since better_key is a strict weak order. */
-static void sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols, int32_t n_cols,
-                  const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
-                  const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms, int want, pick p[3],
-                  hev__search_stats *st) {
+ * in turn, since better_key is a strict weak order. With a memo's step
+ * (ms), a column an earlier run costed is replayed from its record (the
+ * battery's answer computed now), another one costed and recorded; in an
+ * outline (the columns without their machines: hev__hybrid_columns_at)
+ * every column must have its record, else 0 (the caller lays the columns
+ * out in full and searches again). Returns 1. */
+static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols, int32_t n_cols,
+                 const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
+                 const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms, int outline, int want, pick p[3],
+                 hev__search_stats *st) {
   for (int32_t c = 0; c < n_cols; c++) {
     const hev__column *col = &cols[c];
     int admitted_class = col->ice_on ? ice->allow_ice_on : ice->allow_ice_off;
     if ((admitted_class != 0) != want) continue;
-    /* a column an earlier run of the step costed: its record and the
-     * battery's answer now (a dead column is cheaper costed again) */
-    const hev__cand_record *rec = ms && !col->dead ? &ms->cols[c] : NULL;
-    if (rec && rec->n_levels == col->n_levels && col->fuel_factor > 0.0 && col->fuel_factor < INFINITY) {
+    const hev__cand_record *rec = ms ? &ms->cols[c] : NULL;
+    /* fuel_factor * 0 = 0 where the fuel is cut only for a finite factor > 0 */
+    int replay = rec && rec->n_levels == col->n_levels && col->fuel_factor > 0.0 && col->fuel_factor < INFINITY;
+    if (outline && !replay) return 0;
+    int dead = replay ? rec->dead : col->dead;
+    if (dead) { /* every candidate infeasible (the column's machines: hev__column.dead) */
+      if (!replay) {
+        hev__hybrid_eval_column(pt, hs, col, ws);
+        if (rec) hev__memo_keep(memo, ms, c, col->n_levels, 1, ws);
+      }
+      st->candidates += col->n_levels;
+      continue; /* nothing to offer */
+    }
+    if (replay) {
       hev__hybrid_replay_column(pt, hs, col, rec, ws);
       memo->replayed++;
     } else {
       hev__hybrid_eval_column(pt, hs, col, ws);
-      if (rec) hev__memo_keep(memo, ms, c, col->n_levels, ws);
+      if (rec) hev__memo_keep(memo, ms, c, col->n_levels, 0, ws);
     }
     st->candidates += col->n_levels;
     /* Pass k's best so far: an infinite cost is none (every cost offered
@@ -96,7 +111,7 @@ static void sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const h
      * any other column one gear: the first of least cost wins a tie */
     int gear_varies = col->kind == HEV__COL_SERIES && col->n_tractions > 1;
 #if HEVSIM_HAVE_AVX2
-    if (pt->lanes == 4 && !gear_varies && !col->dead) {
+    if (pt->lanes == 4 && !gear_varies) {
       hev__column_pick cp;
       hev__optimise_pick_avx2(ws, col->n_levels, &rule, &cp);
       st->feasible += cp.n_feasible;
@@ -129,12 +144,13 @@ static void sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const h
     for (int k = 0; k < 3; k++)
       if (best[k] >= 0) offer(&p[k], c, best[k], cost_best[k], col->w_ice, gear[k]);
   }
+  return 1;
 }
 
-int hev__optimise_columns(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols,
-                          int32_t n_cols, const hev__sup_decision *sup, const hev__ice_decision *ice,
-                          double s_per_lhv, const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms,
-                          hev__op *best, hev__search_stats *stats) {
+int hev__optimise_choose(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols,
+                         int32_t n_cols, const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
+                         const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms, int outline,
+                         hev__choice *choice, hev__search_stats *stats) {
   /* The passes of hev__optimise: [0] admitted and within the torque
    * reserve, [1] admitted and feasible, [2] feasible. */
   pick p[3] = {{-1, 0, 0, 0.0, 0.0}, {-1, 0, 0, 0.0, 0.0}, {-1, 0, 0, 0.0, 0.0}};
@@ -144,14 +160,28 @@ int hev__optimise_columns(const hev__powertrain *pt, const hev__hybrid_step *hs,
    * is feasible, for the third pass. No choice changes: its candidates
    * could only win that pass, and ICE-on and ICE-off candidates never tie
    * (their ICE speeds differ). */
-  sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, 1, p, &st);
-  if (p[0].col < 0 && p[1].col < 0) sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, 0, p, &st);
+  if (!sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, outline, 1, p, &st)) return -1;
+  if (p[0].col < 0 && p[1].col < 0 && !sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, outline, 0, p, &st))
+    return -1;
   if (stats) *stats = st;
   for (int k = 0; k < 3; k++) {
     if (p[k].col < 0) continue;
-    hev__hybrid_eval(pt, hs, &cols[p[k].col], p[k].level, best); /* the chosen one in full */
-    best->admitted = k < 2;
+    choice->col = p[k].col;
+    choice->level = p[k].level;
+    choice->admitted = k < 2;
     return 1;
   }
   return 0;
+}
+
+int hev__optimise_columns(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols,
+                          int32_t n_cols, const hev__sup_decision *sup, const hev__ice_decision *ice,
+                          double s_per_lhv, const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms,
+                          hev__op *best, hev__search_stats *stats) {
+  hev__choice ch;
+  int found = hev__optimise_choose(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, 0, &ch, stats);
+  if (found <= 0) return 0;
+  hev__hybrid_eval(pt, hs, &cols[ch.col], ch.level, best); /* the chosen one in full */
+  best->admitted = ch.admitted;
+  return 1;
 }

@@ -211,10 +211,17 @@ static int32_t column_dead(const hev__hybrid_step *hs, const hev__column *c) {
   return 0;
 }
 
-int32_t hev__hybrid_columns(const hev__powertrain *pt, const hev__demand *d, double soc, double dt,
-                            double ice_fuel_factor, hev__hybrid_step *hs, hev__column *cols) {
+/* Machines on the ICE shaft that generate (eq. 3: j_ch of P1, P0), counted
+ * without their nodes. */
+static int32_t gen_count(const int32_t j_ch[HEV_EM_COUNT]) { return (j_ch[HEV_EM_P1] != 0) + (j_ch[HEV_EM_P0] != 0); }
+
+int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, double soc, double dt,
+                               double ice_fuel_factor, hev__hybrid_step *hs, hev__column *cols, int32_t deep) {
   int32_t n = 0;
   const hev__ice *ice = &pt->ice;
+  /* DEEP(c): column c gets its machines and ICE row (the outline gives
+   * every column its kind, levels, speeds and ICE state only) */
+#define DEEP(c) (deep == HEV__LAYOUT_FULL || (c) - cols == deep)
   hs->demand = *d;
   hs->w_wheel = d->speed_mps / pt->wheel_radius_m;
   hs->w_fd = hs->w_wheel * pt->fd.ratio;
@@ -242,9 +249,14 @@ int32_t hev__hybrid_columns(const hev__powertrain *pt, const hev__demand *d, dou
     int32_t j_gen[HEV_EM_COUNT] = {0};
     j_gen[HEV_EM_P1] = pt->layout.has_em[HEV_EM_P1];
     j_gen[HEV_EM_P0] = pt->layout.has_em[HEV_EM_P0];
-    ice_at(pt, ice->idle_speed_radps, c);
-    gen_nodes(pt, hs, j_gen, c->w_ice, c);
-    for (int32_t i = 0; i < c->n_gen; i++) c->p_gen_max += c->gen[i].cap_gen;
+    if (DEEP(c)) {
+      ice_at(pt, ice->idle_speed_radps, c);
+      gen_nodes(pt, hs, j_gen, c->w_ice, c);
+      for (int32_t i = 0; i < c->n_gen; i++) c->p_gen_max += c->gen[i].cap_gen;
+    } else {
+      c->w_ice = ice->idle_speed_radps;
+      c->n_gen = gen_count(j_gen);
+    }
     c->n_levels = c->n_gen > 0 ? HEV__HYBRID_REGEN_LEVELS : 1;
   }
   for (int32_t mi = 0; mi < pt->layout.n_modes; mi++) {
@@ -255,8 +267,11 @@ int32_t hev__hybrid_columns(const hev__powertrain *pt, const hev__demand *d, dou
       int32_t gears = a->j_prop[HEV_EM_P2] ? pt->gb.n_gears : 0;
       for (int32_t g = gears > 0 ? 1 : 0; g <= gears; g++) {
         hev__column *c = column(cols, &n, HEV__COL_ELECTRIC, mode);
-        traction_nodes(pt, hs, a, g, c);
-        spin_nodes(pt, hs, a, c);
+        if (DEEP(c)) {
+          traction_nodes(pt, hs, a, g, c);
+          spin_nodes(pt, hs, a, c);
+        }
+        c->gear = g;
         c->n_levels = d->power_W < 0.0 ? HEV__HYBRID_REGEN_LEVELS : 1;
       }
       continue;
@@ -271,9 +286,14 @@ int32_t hev__hybrid_columns(const hev__powertrain *pt, const hev__demand *d, dou
         c->gear = g + 1;
         c->w_in = w_in;
         c->slip = g == 0 && w_in < pt->launch_radps;
-        ice_at(pt, c->slip ? pt->launch_radps : w_in, c);
-        c->slip_factor = w_in / c->w_ice;
-        par_nodes(pt, hs, a, w_in, c->w_ice, c);
+        double w_ice = c->slip ? pt->launch_radps : w_in;
+        if (DEEP(c)) {
+          ice_at(pt, w_ice, c);
+          c->slip_factor = w_in / c->w_ice;
+          par_nodes(pt, hs, a, w_in, c->w_ice, c);
+        } else {
+          c->w_ice = w_ice;
+        }
         if (d->power_W >= 0.0) {
           c->n_levels = pt->n_ice_power;
         } else {
@@ -281,7 +301,7 @@ int32_t hev__hybrid_columns(const hev__powertrain *pt, const hev__demand *d, dou
            * fuel cut off; the machines regenerate at some levels, the brakes
            * take the rest. */
           c->fuel_cut_ok = w_in >= pt->cutoff_radps && g > 0;
-          c->p_drag = hev__ice_drag_torque(ice, w_in) * w_in;
+          if (DEEP(c)) c->p_drag = hev__ice_drag_torque(ice, w_in) * w_in;
           c->n_levels = HEV__HYBRID_REGEN_LEVELS * (c->fuel_cut_ok ? 2 : 1);
         }
       }
@@ -290,9 +310,14 @@ int32_t hev__hybrid_columns(const hev__powertrain *pt, const hev__demand *d, dou
     /* series and split: the ICE speed is free (idle .. rated) */
     int32_t first_trac = hs->n_traction;
     if (mode == HEV__PM_SERIES) {
-      /* The traction part does not depend on the ICE: one per gear. */
+      /* The traction part does not depend on the ICE: one per gear (not
+       * needed by an outline). */
       int32_t gears = a->j_prop[HEV_EM_P2] ? pt->gb.n_gears : 0;
       for (int32_t g = gears > 0 ? 1 : 0; g <= gears; g++) {
+        if (deep == HEV__LAYOUT_OUTLINE) {
+          hs->n_traction++;
+          continue;
+        }
         hev__column tc;
         traction_nodes(pt, hs, a, g, &tc);
         hev__op *op = &hs->traction[hs->n_traction];
@@ -309,31 +334,46 @@ int32_t hev__hybrid_columns(const hev__powertrain *pt, const hev__demand *d, dou
     }
     for (int32_t i = 0; i < pt->n_ice_speed; i++) {
       hev__column *c = column(cols, &n, mode == HEV__PM_SERIES ? HEV__COL_SERIES : HEV__COL_SPLIT, mode);
-      ice_at(pt, ice->idle_speed_radps +
-                     (ice->rated_speed_radps - ice->idle_speed_radps) * (double)i / (double)(pt->n_ice_speed - 1),
-             c);
+      double w_ice =
+          ice->idle_speed_radps + (ice->rated_speed_radps - ice->idle_speed_radps) * (double)i / (double)(pt->n_ice_speed - 1);
+      int deep_c = DEEP(c);
+      if (deep_c)
+        ice_at(pt, w_ice, c);
+      else
+        c->w_ice = w_ice;
       if (mode == HEV__PM_SERIES) {
-        gen_nodes(pt, hs, a->j_ch, c->w_ice, c);
+        if (deep_c)
+          gen_nodes(pt, hs, a->j_ch, c->w_ice, c);
+        else
+          c->n_gen = gen_count(a->j_ch);
         c->first_traction = first_trac;
         c->n_tractions = hs->n_traction - first_trac;
         c->n_levels = pt->n_ice_power * c->n_tractions;
       } else {
-        par_nodes(pt, hs, a, 0.0, 0.0, c); /* the output machines on the ring and the wheels */
-        /* eq. 6: the planetary machine's speed is fixed by the ICE's and the ring's */
-        hev__em_row_at(&pt->em[HEV_EM_P2_PLA],
-                       pt->planetary.sun_reduction * hev__pla_sun_speed(&pt->planetary, c->w_ice, hs->w_fd),
-                       &c->pla_row);
-        c->pla_k = hev__pla_machine_torque(&pt->planetary, 1.0); /* eq. 5 is linear in the ICE torque */
-        c->ring_k = hev__pla_output_torque(&pt->planetary, 1.0) * hs->w_fd;
+        if (deep_c) {
+          par_nodes(pt, hs, a, 0.0, 0.0, c); /* the output machines on the ring and the wheels */
+          /* eq. 6: the planetary machine's speed is fixed by the ICE's and the ring's */
+          hev__em_row_at(&pt->em[HEV_EM_P2_PLA],
+                         pt->planetary.sun_reduction * hev__pla_sun_speed(&pt->planetary, c->w_ice, hs->w_fd),
+                         &c->pla_row);
+          c->pla_k = hev__pla_machine_torque(&pt->planetary, 1.0); /* eq. 5 is linear in the ICE torque */
+          c->ring_k = hev__pla_output_torque(&pt->planetary, 1.0) * hs->w_fd;
+        }
         c->n_levels = pt->n_ice_power;
       }
     }
   }
   for (int32_t i = 0; i < n; i++) {
-    cols[i].dead = column_dead(hs, &cols[i]);
+    cols[i].dead = DEEP(&cols[i]) ? column_dead(hs, &cols[i]) : 0; /* an outline's: from the step's memo */
     cols[i].fuel_factor = ice_fuel_factor;
   }
+#undef DEEP
   return n;
+}
+
+int32_t hev__hybrid_columns(const hev__powertrain *pt, const hev__demand *d, double soc, double dt,
+                            double ice_fuel_factor, hev__hybrid_step *hs, hev__column *cols) {
+  return hev__hybrid_columns_at(pt, d, soc, dt, ice_fuel_factor, hs, cols, HEV__LAYOUT_FULL);
 }
 
 /* One candidate of column c (whose kind is `kind`) in one lane: r always,

@@ -169,6 +169,7 @@ typedef struct hev__cand_block {
 } hev__cand_block;
 typedef struct hev__cand_record {
   int32_t n_levels;         /* 0: none recorded */
+  int32_t dead;             /* the column was dead (hev__column.dead): no blocks */
   hev__cand_block *blocks;  /* ceil(n_levels / 4) */
 } hev__cand_record;
 
@@ -264,6 +265,18 @@ int hev__hybrid_replay_column_avx2(const hev__powertrain *pt, const hev__hybrid_
  * cold-start factor (hev__ice_cold_fuel_factor). */
 int32_t hev__hybrid_columns(const hev__powertrain *pt, const hev__demand *d, double soc, double dt_s,
                             double ice_fuel_factor, hev__hybrid_step *hs, hev__column *cols);
+/* The same columns (the same order and count) in part: deep is
+ * HEV__LAYOUT_FULL (hev__hybrid_columns), a column's index (that column in
+ * full, the others in outline), or HEV__LAYOUT_OUTLINE (every column in
+ * outline: kind, mode, gear, levels, ICE state and speed, fuel factor, the
+ * series traction parts counted, dead = 0; no machine nodes, no ICE row,
+ * nothing a candidate could be costed with). The step's shared part (hs:
+ * speeds, battery point and limits, DC/DC, demands) is always complete.
+ * For a memo's replay (control/memo.h), which needs no more. */
+#define HEV__LAYOUT_FULL (-1)
+#define HEV__LAYOUT_OUTLINE (-2)
+int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, double soc, double dt_s,
+                               double ice_fuel_factor, hev__hybrid_step *hs, hev__column *cols, int32_t deep);
 /* Candidate `level` (0 .. n_levels - 1) of column c, in full: machine
  * operating points (eqs. 1-6), the bus balance (eq. 7) and the battery's
  * answer (eqs. A7-A12). Infeasible candidates have feasible = 0. */
