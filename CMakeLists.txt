@@ -351,9 +351,12 @@ if(HEVSIM_BUILD_TESTS)
   set(MEMORYCHECK_COMMAND_OPTIONS "-q --leak-check=full --error-exitcode=9 --num-callers=40")
   # libgomp's worker threads at exit (the file says why). A cache entry:
   # CTest declares this one in the cache, which on a first configure would
-  # hide a plain variable of the same name.
-  set(MEMORYCHECK_SUPPRESSIONS_FILE ${PROJECT_SOURCE_DIR}/tests/valgrind.supp
-      CACHE FILEPATH "valgrind suppressions of ctest -T memcheck")
+  # hide a plain variable of the same name; a build tree configured before
+  # the file existed has it empty, which is set here too.
+  if(NOT MEMORYCHECK_SUPPRESSIONS_FILE)
+    set(MEMORYCHECK_SUPPRESSIONS_FILE ${PROJECT_SOURCE_DIR}/tests/valgrind.supp
+        CACHE FILEPATH "valgrind suppressions of ctest -T memcheck" FORCE)
+  endif()
   set(BUILD_TESTING ON)                                  # HEVSIM_BUILD_TESTS decides
   set_property(GLOBAL PROPERTY CTEST_TARGETS_ADDED 1)   # no Nightly/Experimental targets
   include(CTest)
