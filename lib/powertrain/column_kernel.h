@@ -55,7 +55,7 @@ static inline hk_shape hev__shape_of(const hev__column *c, int32_t kind) {
   hk_shape sh;
   sh.kind = kind;
   sh.n_in = c->n_in;
-  sh.p2 = c->n_in > 0 && c->in[0].pos == HEV_EM_P2;
+  sh.p2 = c->n_in > 0 && c->in[0]->pos == HEV_EM_P2;
   sh.n_p3 = c->n_p3;
   sh.n_out = c->n_out;
   sh.n_gen = c->n_gen;
@@ -240,10 +240,10 @@ HOT void FN(em_set)(const hev__powertrain *pt, const hev__em_node *nd, V p_shaft
 /* Give `need` (> 0 to deliver, < 0 to absorb) to the n machines listed, in
  * order, each up to its limit; returns what is left. absorb (0..1) scales
  * what they may absorb (the regeneration levels). */
-HOT V FN(spread)(const hev__em_node *list, int32_t n, V need, V *given, V absorb) {
+HOT V FN(spread)(const hev__em_node *const *list, int32_t n, V need, V *given, V absorb) {
   for (int32_t i = 0; i < n; i++) {
     M deliver = GE(need, 0.0);
-    V cap = SEL(deliver, SPLAT(list[i].cap_motor), list[i].cap_gen * absorb);
+    V cap = SEL(deliver, SPLAT(list[i]->cap_motor), list[i]->cap_gen * absorb);
     V take = SEL(deliver, MIN(need, cap), MAX(need, -cap));
     given[i] = take;
     need = need - take;
@@ -318,23 +318,23 @@ HOT void FN(bus)(const hev__powertrain *pt, const hev__hybrid_step *hs, FN(hk_ca
  * moves between them through the driveline. */
 HOT void FN(traction)(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, V share,
                       FN(hk_cand) *restrict r OPARG) {
-  const hev__em_node *list = c->trac;
+  const hev__em_node *const *list = c->trac;
   int32_t n = c->n_trac, gear = c->gear;
   V p_w = hs->demand.power_W * share;
   V given[HEV_EM_COUNT];
   for (int32_t i = 0; i < n; i++) given[i] = SPLAT(0.0);
   V left = p_w, one = SPLAT(1.0), loss_gb = SPLAT(0.0);
   for (int32_t i = 0; i < n; i++) /* P4 at the wheels */
-    if (list[i].pos == HEV_EM_P4F || list[i].pos == HEV_EM_P4R) left = FN(spread)(&list[i], 1, left, &given[i], one);
+    if (list[i]->pos == HEV_EM_P4F || list[i]->pos == HEV_EM_P4R) left = FN(spread)(list + i, 1, left, &given[i], one);
   V p_fd_in = FN(engine_side)(left, pt->fd.efficiency); /* what the final drive must carry */
   V left_fd = p_fd_in;
   for (int32_t i = 0; i < n; i++)
-    if (list[i].pos == HEV_EM_P3F || list[i].pos == HEV_EM_P3R)
-      left_fd = FN(spread)(&list[i], 1, left_fd, &given[i], one);
+    if (list[i]->pos == HEV_EM_P3F || list[i]->pos == HEV_EM_P3R)
+      left_fd = FN(spread)(list + i, 1, left_fd, &given[i], one);
   V p_gb_out = SPLAT(0.0);
   if (c->trac_p2 && gear > 0) {
     V p_gb_in = FN(engine_side)(left_fd, pt->gb.efficiency);
-    V rest = FN(spread)(&list[n - 1], 1, p_gb_in, &given[n - 1], one);
+    V rest = FN(spread)(list + n - 1, 1, p_gb_in, &given[n - 1], one);
     p_gb_in = p_gb_in - rest; /* what P2 carries */
     p_gb_out = FN(wheel_side)(p_gb_in, pt->gb.efficiency);
     loss_gb = p_gb_in - p_gb_out;
@@ -345,9 +345,9 @@ HOT void FN(traction)(const hev__powertrain *pt, const hev__hybrid_step *hs, con
   V fd_out_actual = SEL(EQ(fd_in_actual, 0.0), SPLAT(0.0), FN(wheel_side)(fd_in_actual, pt->fd.efficiency));
   V p4 = SPLAT(0.0);
   for (int32_t i = 0; i < n; i++)
-    if (list[i].pos == HEV_EM_P4F || list[i].pos == HEV_EM_P4R) p4 = p4 + given[i];
+    if (list[i]->pos == HEV_EM_P4F || list[i]->pos == HEV_EM_P4R) p4 = p4 + given[i];
   V delivered = fd_out_actual + p4;
-  for (int32_t i = 0; i < n; i++) FN(em_set)(pt, &list[i], given[i], r OPPASS);
+  for (int32_t i = 0; i < n; i++) FN(em_set)(pt, list[i], given[i], r OPPASS);
   double demand = hs->demand.power_W;
   V brake = SPLAT(0.0);
   if (demand >= 0.0) {
@@ -412,7 +412,7 @@ HOT void FN(parallel_plan)(const hev__powertrain *pt, const hev__hybrid_step *hs
   FN(ice_reserve)(c, T, r);
   /* Input side: P2 at w_in, P1 and P0 on the crank (their power passes the
    * clutch), against the demand at the gearbox input. */
-  const hev__em_node *in_list = c->in;
+  const hev__em_node *const *in_list = c->in;
   int32_t n_in = sh.n_in;
   V *given_in = pl->given;
   V left = hs->p_gb_in_W[c->gear - 1] - (sh.unit_slip ? p_ice : p_ice * slip_factor);
@@ -428,7 +428,7 @@ HOT void FN(parallel_plan)(const hev__powertrain *pt, const hev__hybrid_step *hs
      * wheels' (that would create energy in the clutch). */
     if (on_crank && !sh.unit_slip && c->slip) ask = SEL(LT(ask, -crank_sum), -crank_sum, ask);
     V got;
-    FN(spread)(&in_list[i], 1, ask, &got, absorb);
+    FN(spread)(in_list + i, 1, ask, &got, absorb);
     given_in[i] = got;
     if (on_crank) crank_sum = crank_sum + got;
     if (scaled)
@@ -479,14 +479,14 @@ HOT int32_t FN(n_slots)(hk_shape sh) {
 HOT void FN(slot)(const hev__powertrain *pt, const hev__column *c, hk_shape sh, int32_t s,
                   const FN(hk_plan) *restrict pl, FN(hk_cand) *restrict r OPARG) {
   if (sh.kind == HEV__COL_SERIES) {
-    FN(em_set)(pt, &c->gen[s], pl->given[s], r OPPASS);
+    FN(em_set)(pt, c->gen[s], pl->given[s], r OPPASS);
   } else if (sh.kind == HEV__COL_SPLIT) {
     if (s == 0)
       FN(em_put)(pt, HEV_EM_P2_PLA, &c->pla_row, pl->t_pla, c->pla_row.w * pl->t_pla, r OPPASS);
     else
-      FN(em_set)(pt, &c->out[s - 1], pl->given[s], r OPPASS);
+      FN(em_set)(pt, c->out[s - 1], pl->given[s], r OPPASS);
   } else {
-    FN(em_set)(pt, s < sh.n_in ? &c->in[s] : &c->out[s - sh.n_in], pl->given[s], r OPPASS);
+    FN(em_set)(pt, s < sh.n_in ? c->in[s] : c->out[s - sh.n_in], pl->given[s], r OPPASS);
   }
 }
 

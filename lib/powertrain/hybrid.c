@@ -28,6 +28,12 @@ int32_t hev__hybrid_max_levels(const hev__powertrain *pt) {
   return series > regen ? series : regen;
 }
 
+int32_t hev__hybrid_max_nodes(const hev__powertrain *pt) {
+  int32_t g = pt->gb.n_gears > 0 ? pt->gb.n_gears : 1;
+  /* every machine of every column, and of the series traction parts */
+  return hev__hybrid_max_columns(pt) * (3 + 4 + 2 + 5) + (g + 1) * 5;
+}
+
 int32_t hev__hybrid_max_columns(const hev__powertrain *pt) {
   int32_t g = pt->gb.n_gears > 0 ? pt->gb.n_gears : 1;
   /* at rest (2), electric (one per gear and one without), parallel (one per
@@ -53,6 +59,7 @@ static double em_shaft_limit(const hev__powertrain *pt, int32_t pos, double w_sh
 static hev__em_node node(const hev__powertrain *pt, int32_t pos, double w_shaft) {
   hev__em_node e;
   e.pos = pos;
+  e.next = -1;
   e.w_shaft = w_shaft;
   e.cap_motor = em_shaft_limit(pt, pos, w_shaft, 1);
   e.cap_gen = em_shaft_limit(pt, pos, w_shaft, -1);
@@ -63,16 +70,19 @@ static hev__em_node node(const hev__powertrain *pt, int32_t pos, double w_shaft)
   return e;
 }
 
-/* node(), through the step's cache: a node is a function of its machine and
- * shaft speed only, and many columns of a step share one (the output
- * machines at the final-drive or wheel speed in every column, P2 in the
- * electric and parallel columns of a gear). The speed is compared bit for
- * bit (a node at -0 keeps its sign). */
-static hev__em_node node_at(const hev__powertrain *pt, hev__hybrid_step *hs, int32_t pos, double w_shaft) {
-  for (int32_t i = 0; i < hs->n_nodes; i++)
-    if (hs->nodes[i].pos == pos && memcmp(&hs->nodes[i].w_shaft, &w_shaft, sizeof w_shaft) == 0) return hs->nodes[i];
-  hev__em_node e = node(pt, pos, w_shaft);
-  if (hs->n_nodes < HEV__NODE_CACHE) hs->nodes[hs->n_nodes++] = e;
+/* node(), once a step: a node is a function of its machine and shaft speed
+ * only, and many columns of a step share one (the output machines at the
+ * final-drive or wheel speed in every column, P2 in the electric and
+ * parallel columns of a gear); the columns point to it. The speed is
+ * compared bit for bit (a node at -0 keeps its sign). */
+static const hev__em_node *node_at(const hev__powertrain *pt, hev__hybrid_step *hs, int32_t pos, double w_shaft) {
+  for (int32_t i = hs->node_first[pos]; i >= 0; i = hs->nodes[i].next)
+    if (memcmp(&hs->nodes[i].w_shaft, &w_shaft, sizeof w_shaft) == 0) return &hs->nodes[i];
+  /* room for every node_at of a step (hev__hybrid_max_nodes) */
+  hev__em_node *e = &hs->nodes[hs->n_nodes];
+  *e = node(pt, pos, w_shaft);
+  e->next = hs->node_first[pos];
+  hs->node_first[pos] = hs->n_nodes++;
   return e;
 }
 
@@ -151,7 +161,7 @@ HOT void idle_charge(const hev__powertrain *pt, const hev__column *c, int32_t le
   double p_gen = c->n_levels > 1 ? c->p_gen_max * (double)level / (double)(c->n_levels - 1) : 0.0;
   double given[2] = {0, 0};
   spread_1(c->gen, c->n_gen, -p_gen, given, 1.0);
-  for (int32_t i = 0; i < c->n_gen; i++) em_set_1(pt, &c->gen[i], given[i], r, op);
+  for (int32_t i = 0; i < c->n_gen; i++) em_set_1(pt, c->gen[i], given[i], r, op);
   ice_put_1(pt, c, w, p_gen / w, p_gen, 0, r, op);
 }
 
@@ -195,11 +205,11 @@ static void gen_nodes(const hev__powertrain *pt, hev__hybrid_step *hs, const int
  * the column infeasible: each candidate puts every machine of its column
  * (em_put, which checks the speed first), and every turning machine (spin). */
 static int32_t column_dead(const hev__hybrid_step *hs, const hev__column *c) {
-  const hev__em_node *lists[4] = {c->in, c->out, c->gen, c->trac};
+  const hev__em_node *const *lists[4] = {c->in, c->out, c->gen, c->trac};
   const int32_t counts[4] = {c->n_in, c->n_out, c->n_gen, c->n_trac};
   for (int k = 0; k < 4; k++)
     for (int32_t i = 0; i < counts[k]; i++)
-      if (!lists[k][i].row.speed_ok) return 1;
+      if (!lists[k][i]->row.speed_ok) return 1;
   if (c->kind == HEV__COL_SPLIT && !c->pla_row.speed_ok) return 1;
   for (int32_t i = 0; i < c->n_spin; i++)
     if (!c->spin_ok[i]) return 1;
@@ -237,6 +247,7 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
   for (int32_t g = 0; g < pt->gb.n_gears; g++) hs->p_gb_in_W[g] = hev__engine_side_power(hs->p_fd_in_W, pt->gb.efficiency);
   hs->n_traction = 0;
   hs->n_nodes = 0;
+  for (int32_t p = 0; p < HEV_EM_COUNT; p++) hs->node_first[p] = -1;
   int moving = d->speed_mps > 0.0;
   /* At rest: stop-start, or idling with the clutch open while the machines
    * on the ICE shaft charge; series and split modes below can also charge
@@ -252,7 +263,7 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
     if (DEEP(c)) {
       ice_at(pt, ice->idle_speed_radps, c);
       gen_nodes(pt, hs, j_gen, c->w_ice, c);
-      for (int32_t i = 0; i < c->n_gen; i++) c->p_gen_max += c->gen[i].cap_gen;
+      for (int32_t i = 0; i < c->n_gen; i++) c->p_gen_max += c->gen[i]->cap_gen;
     } else {
       c->w_ice = ice->idle_speed_radps;
       c->n_gen = gen_count(j_gen);

@@ -123,6 +123,7 @@ int hev__limit_op(const hev__powertrain *pt, const hev__demand *d, hev__op *op);
 /* A machine at a shaft speed fixed for a column. */
 typedef struct hev__em_node {
   int32_t pos;               /* enum hev_em_position */
+  int32_t next;              /* the step's next node of the same machine (hev__hybrid_step), -1: none */
   double w_shaft;            /* speed of the shaft it drives, rad/s */
   double cap_motor, cap_gen; /* shaft power it can deliver / absorb there, magnitudes, W */
   double inv_w_shaft;        /* 1 / w_shaft (0 at rest) */
@@ -203,11 +204,11 @@ typedef struct hev__column {
   double fuel_factor;     /* on the map's fuel: the cold-start factor of the step (1 when warm) */
   /* machines: input side (P2 at the gearbox input, P1/P0 on the crank),
    * output side (P3 at the final-drive input, then P4 at the wheels) */
-  hev__em_node in[3], out[4];
+  const hev__em_node *in[3], *out[4]; /* the step's nodes (hev__hybrid_step.nodes) */
   int32_t n_in, n_p3, n_out;
-  hev__em_node gen[2];    /* series, idle: generators on the ICE shaft */
+  const hev__em_node *gen[2]; /* series, idle: generators on the ICE shaft */
   int32_t n_gen;
-  hev__em_node trac[5];   /* electric: traction machines, output side first, P2 last */
+  const hev__em_node *trac[5]; /* electric: traction machines, output side first, P2 last */
   int32_t n_trac, trac_p2;
   hev__em_row pla_row;    /* split: the planetary machine at its eq. 6 speed */
   int32_t n_spin;         /* machines that turn without torque (speed limit only) */
@@ -217,7 +218,6 @@ typedef struct hev__column {
 } hev__column;
 
 /* What the columns of one step share. */
-#define HEV__NODE_CACHE 24 /* distinct machine nodes a step keeps (more are computed, not kept) */
 typedef struct hev__hybrid_step {
   hev__demand demand;
   double w_wheel, w_fd;                /* wheel and final-drive input speeds */
@@ -230,14 +230,19 @@ typedef struct hev__hybrid_step {
   int32_t n_traction;
   hev__op traction[HEV__MAX_GEARS + 1]; /* series: the traction part of each gear */
   hev__cand trac_cand[HEV__MAX_GEARS + 1];
-  int32_t n_nodes;                     /* the machine nodes of the step's columns so far, for reuse */
-  hev__em_node nodes[HEV__NODE_CACHE];
+  /* the distinct machine nodes of the step's columns, which point to them:
+   * a node is computed once a step (cap_nodes: hev__hybrid_max_nodes) */
+  int32_t n_nodes, cap_nodes;
+  int32_t node_first[HEV_EM_COUNT]; /* a machine's first node, -1: none yet (then hev__em_node.next) */
+  hev__em_node *nodes;
 } hev__hybrid_step;
 
 /* Most columns one step of this vehicle can have, most candidates in a
  * column (the workspace sizes). */
 int32_t hev__hybrid_max_columns(const hev__powertrain *pt);
 int32_t hev__hybrid_max_levels(const hev__powertrain *pt);
+/* Most machine nodes one step can have (hev__hybrid_step.cap_nodes). */
+int32_t hev__hybrid_max_nodes(const hev__powertrain *pt);
 /* Candidates the search costs at a time on this processor: 4 where the
  * library has its AVX2 unit and the processor AVX2, else 1 (the value for
  * hev__powertrain.lanes). */

@@ -91,6 +91,7 @@ void hev__vehicle_release(struct hev_vehicle *v) {
     if (v->pt.has_em[p]) hev__em_free(&v->pt.em[p], &v->alloc);
   if (v->pt.hybrid) hev__battery_free(&v->pt.battery, &v->alloc);
   hev__free(&v->alloc, v->cols);
+  if (v->hstep) hev__free(&v->alloc, v->hstep->nodes);
   hev__free(&v->alloc, v->hstep);
   hev__free(&v->alloc, v->cand_mem);
   hev__free(&v->alloc, v->cand.lanes);
@@ -160,13 +161,17 @@ static int build_hybrid(struct hev_vehicle *v, const struct hev_spec *s, hev__er
   int32_t n_cols = hev__hybrid_max_columns(pt);
   v->cols = hev__calloc(&v->alloc, (size_t)n_cols, sizeof *v->cols);
   v->hstep = hev__calloc(&v->alloc, 1, sizeof *v->hstep);
+  if (v->hstep) {
+    v->hstep->cap_nodes = hev__hybrid_max_nodes(pt);
+    v->hstep->nodes = hev__calloc(&v->alloc, (size_t)v->hstep->cap_nodes, sizeof *v->hstep->nodes);
+  }
   size_t n_lev = (size_t)hev__hybrid_max_levels(pt);
   n_lev = (n_lev + HEV__LEVEL_BLOCK - 1) / HEV__LEVEL_BLOCK * HEV__LEVEL_BLOCK; /* the search fills whole blocks */
   v->cand_mem = hev__calloc(&v->alloc, n_lev, 5 * sizeof(double) + 4 * sizeof(int32_t));
   pt->lanes = hev__hybrid_lanes_available();
   size_t lane_bytes = hev__hybrid_lane_bytes(pt);
   v->cand.lanes = lane_bytes ? hev__calloc(&v->alloc, 1, lane_bytes) : NULL;
-  if (!v->cols || !v->hstep || !v->cand_mem || (lane_bytes && !v->cand.lanes))
+  if (!v->cols || !v->hstep || !v->hstep->nodes || !v->cand_mem || (lane_bytes && !v->cand.lanes))
     return hev__fail(err, HEV_ERR_NOMEM, "out of memory for the candidate workspace (%d columns)", (int)n_cols);
   double *dbl = v->cand_mem; /* the doubles first, so every array is aligned */
   v->cand.fuel_g_per_s = dbl;
