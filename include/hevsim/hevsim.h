@@ -61,7 +61,8 @@
  * which the presets use 2 to 52 MiB on US06 and WLTC; docs/performance.md),
  * the first time a hybrid runs with charge_sustaining (and again for a
  * longer cycle). If that allocation fails, the search runs without the
- * memo and gives the same results.
+ * memo and gives the same results. An allocator that commits what it
+ * returns pays for the whole 64 MiB.
  */
 #ifndef HEVSIM_H
 #define HEVSIM_H

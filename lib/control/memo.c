@@ -3,7 +3,9 @@
 
 #include <string.h>
 
-/* Room for n bytes of the pool, 64-byte aligned; NULL when it is full. */
+/* Room for n bytes of the pool at a multiple of 64 bytes from its start
+ * (cache lines if the allocator aligns it so; the replay reads unaligned
+ * either way); NULL when it is full. */
 static void *take(hev__memo *m, size_t n) {
   size_t at = (m->used + 63) & ~(size_t)63;
   if (at > m->cap || n > m->cap - at) return NULL;
@@ -41,8 +43,10 @@ void hev__memo_clear(hev__memo *m, int32_t n_steps) {
   m->used = 0;
 }
 
-int hev__memo_seen(const hev__memo *m, int32_t k) {
-  return m && k >= 0 && k < m->n_steps && m->steps[k].n_cols > 0 && m->steps[k].cols;
+int hev__memo_seen(const hev__memo *m, int32_t k, const hev__demand *d) {
+  if (!m || k < 0 || k >= m->n_steps || m->steps[k].n_cols <= 0 || !m->steps[k].cols) return 0;
+  double key[3] = {d->speed_mps, d->force_N, d->power_W};
+  return memcmp(m->steps[k].key, key, sizeof key) == 0;
 }
 
 hev__memo_step *hev__memo_step_at(hev__memo *m, int32_t k, const hev__demand *d, double dcdc_hv_W, int32_t n_cols) {

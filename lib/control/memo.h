@@ -10,6 +10,9 @@
  * demand differs (a deficit step's trials) is costed in full.
  * Made once per vehicle, by its first charge-sustaining run (again for a
  * longer cycle), cleared by every such run, never allocated in a step.
+ * Once its pool is full, a step reached but not recorded tries an outline
+ * in every later run and gives up at its first column (a little time, no
+ * other effect).
  * SPDX-License-Identifier: BSD-3-Clause */
 #ifndef HEV_CONTROL_MEMO_H
 #define HEV_CONTROL_MEMO_H
@@ -31,6 +34,7 @@ typedef struct hev__memo {
   char *pool; /* records, taken in order until it is full */
   size_t used, cap;
   int64_t recorded, replayed; /* columns, since the memo was made (for the tests and benchmarks) */
+  int64_t outlined;           /* steps searched on an outline of their columns (step.c) */
 } hev__memo;
 
 /* A memo for n_steps steps with at most budget_bytes of records; NULL when
@@ -43,8 +47,8 @@ void hev__memo_clear(hev__memo *m, int32_t n_steps);
  * visit; NULL if k is outside the memo, the demand is not the one recorded
  * or there is no room. */
 hev__memo_step *hev__memo_step_at(hev__memo *m, int32_t k, const hev__demand *d, double dcdc_hv_W, int32_t n_cols);
-/* 1 if step k has an entry (a run reached it), whatever its demand. */
-int hev__memo_seen(const hev__memo *m, int32_t k);
+/* 1 if step k has an entry (a run reached it) for demand d. */
+int hev__memo_seen(const hev__memo *m, int32_t k, const hev__demand *d);
 /* Record column col (n_levels candidates, costed into ws; dead: the column
  * was dead, nothing else is kept) of step s, if there is room. */
 void hev__memo_keep(hev__memo *m, hev__memo_step *s, int32_t col, int32_t n_levels, int dead,

@@ -88,7 +88,7 @@ static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const he
     }
     if (replay) {
       hev__hybrid_replay_column(pt, hs, col, rec, ws);
-      memo->replayed++;
+      st->replayed++;
     } else {
       hev__hybrid_eval_column(pt, hs, col, ws);
       if (rec) hev__memo_keep(memo, ms, c, col->n_levels, 0, ws);
@@ -154,7 +154,7 @@ int hev__optimise_choose(const hev__powertrain *pt, const hev__hybrid_step *hs, 
   /* The passes of hev__optimise: [0] admitted and within the torque
    * reserve, [1] admitted and feasible, [2] feasible. */
   pick p[3] = {{-1, 0, 0, 0.0, 0.0}, {-1, 0, 0, 0.0, 0.0}, {-1, 0, 0, 0.0, 0.0}};
-  hev__search_stats st = {0, 0};
+  hev__search_stats st = {0, 0, 0};
   /* A column whose ICE state (on, or off) the ICE manager does not admit
    * holds no admitted candidate: it is costed only if no admitted candidate
    * is feasible, for the third pass. No choice changes: its candidates
@@ -164,6 +164,7 @@ int hev__optimise_choose(const hev__powertrain *pt, const hev__hybrid_step *hs, 
   if (p[0].col < 0 && p[1].col < 0 && !sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, outline, 0, p, &st))
     return -1;
   if (stats) *stats = st;
+  if (memo) memo->replayed += st.replayed; /* a search that gave up (-1) is not counted */
   for (int k = 0; k < 3; k++) {
     if (p[k].col < 0) continue;
     choice->col = p[k].col;

@@ -21,6 +21,7 @@ int32_t hev__optimise(const hev__op *ops, int32_t n, double s_per_lhv);
 typedef struct hev__search_stats {
   int32_t candidates; /* evaluated (the columns of an ICE state not admitted only when needed) */
   int32_t feasible;   /* of them feasible */
+  int32_t replayed;   /* columns replayed from a memo's records */
 } hev__search_stats;
 
 /* The same choice over the columns of a hybrid step, evaluated a column at

@@ -15,6 +15,7 @@
  * drive's traction part) is looked up once per column, not per candidate
  * (docs/performance.md). Pure: reads pt, writes the step and the op.
  * SPDX-License-Identifier: BSD-3-Clause */
+#include <assert.h>
 #include <math.h>
 #include <string.h>
 
@@ -78,7 +79,9 @@ static hev__em_node node(const hev__powertrain *pt, int32_t pos, double w_shaft)
 static const hev__em_node *node_at(const hev__powertrain *pt, hev__hybrid_step *hs, int32_t pos, double w_shaft) {
   for (int32_t i = hs->node_first[pos]; i >= 0; i = hs->nodes[i].next)
     if (memcmp(&hs->nodes[i].w_shaft, &w_shaft, sizeof w_shaft) == 0) return &hs->nodes[i];
-  /* room for every node_at of a step (hev__hybrid_max_nodes) */
+  /* room for every node_at of a layout: 14 machines a column at most and
+   * the series traction parts (hev__hybrid_max_nodes) */
+  assert(hs->n_nodes < hs->cap_nodes);
   hev__em_node *e = &hs->nodes[hs->n_nodes];
   *e = node(pt, pos, w_shaft);
   e->next = hs->node_first[pos];
@@ -375,7 +378,8 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
     }
   }
   for (int32_t i = 0; i < n; i++) {
-    cols[i].dead = DEEP(&cols[i]) ? column_dead(hs, &cols[i]) : 0; /* an outline's: from the step's memo */
+    cols[i].outline = !DEEP(&cols[i]);
+    cols[i].dead = cols[i].outline ? 0 : column_dead(hs, &cols[i]); /* an outline's: from the step's memo */
     cols[i].fuel_factor = ice_fuel_factor;
   }
 #undef DEEP
@@ -435,6 +439,7 @@ HOT void eval_1(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
 
 void hev__hybrid_eval(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, int32_t level,
                       hev__op *op) {
+  assert(!c->outline); /* an outline has no machines to cost */
   hk_cand_1 r;
   eval_1(pt, hs, c, c->kind, level, &r, op);
   battery_1(pt, hs, &r, op);
@@ -476,6 +481,7 @@ size_t hev__hybrid_lane_bytes(const hev__powertrain *pt) {
 void hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
                              const hev__cand_soa *out) {
   int32_t n = c->n_levels, kind = c->kind;
+  assert(!c->outline); /* an outline has no machines to cost */
   if (c->dead) { /* every candidate infeasible, known from the column (column_dead) */
     for (int32_t l = 0; l < n; l++) out->feasible[l] = out->preferred[l] = out->mech[l] = 0;
     return;

@@ -190,6 +190,7 @@ typedef struct hev__column {
   int32_t n_levels;       /* candidates in the column */
   int32_t ice_on;         /* the ICE runs in every candidate of the column (else in none) */
   int32_t dead;           /* every candidate is infeasible (a machine beyond its speed limit) */
+  int32_t outline;        /* laid out in outline only (hev__hybrid_columns_at): never costed */
   int32_t slip;           /* parallel: the launch clutch slips */
   double slip_factor;     /* parallel: gearbox input speed / ICE speed (1 without slip) */
   int32_t fuel_cut_ok;    /* overrun: fuel cut-off allowed at this speed */

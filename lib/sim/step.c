@@ -192,11 +192,11 @@ static int choose(struct hev_vehicle *v, const hev__demand *d, const hev__sup_de
                   const hev__ice_decision *id, double soc, double dt, double s, hev__op *out, int32_t *evaluated,
                   int32_t *n_feasible) {
   const hev__powertrain *pt = &v->pt;
-  hev__search_stats stats = {0, 0};
+  hev__search_stats stats = {0, 0, 0};
   double cold = hev__ice_cold_fuel_factor(&pt->thermal, v->ice_state.temperature_C); /* the step's start */
   double s_per_lhv = s / pt->ice.lhv_J_per_g;
   int found = -1;
-  if (v->memo_on && hev__memo_seen(v->memo, v->memo_step)) {
+  if (v->memo_on && hev__memo_seen(v->memo, v->memo_step, d)) {
     /* A step an earlier run of a charge-sustaining search costed: the
      * columns in outline, their records replayed, and only the chosen
      * column laid out in full for its evaluation (the same bits as the
@@ -206,6 +206,7 @@ static int choose(struct hev_vehicle *v, const hev__demand *d, const hev__sup_de
     hev__choice ch;
     if (ms)
       found = hev__optimise_choose(pt, v->hstep, v->cols, n, sd, id, s_per_lhv, &v->cand, v->memo, ms, 1, &ch, &stats);
+    if (found >= 0) v->memo->outlined++;
     if (found == 1) {
       hev__hybrid_columns_at(pt, d, soc, dt, cold, v->hstep, v->cols, ch.col);
       hev__hybrid_eval(pt, v->hstep, &v->cols[ch.col], ch.level, out);
@@ -213,7 +214,7 @@ static int choose(struct hev_vehicle *v, const hev__demand *d, const hev__sup_de
     }
   }
   if (found < 0) { /* the columns in full; in a search, those not recorded yet are recorded */
-    stats.candidates = stats.feasible = 0;
+    stats.candidates = stats.feasible = stats.replayed = 0;
     int32_t n = hev__hybrid_columns(pt, d, soc, dt, cold, v->hstep, v->cols);
     hev__memo_step *ms = v->memo_on ? hev__memo_step_at(v->memo, v->memo_step, d, v->hstep->dcdc_hv_W, n) : NULL;
     found = hev__optimise_columns(pt, v->hstep, v->cols, n, sd, id, s_per_lhv, &v->cand, v->memo, ms, out, &stats);

@@ -1,13 +1,19 @@
 /* A charge-sustaining search replays, in its later runs, the parts of each
  * step's candidates that do not depend on the battery's or the ICE's state
- * (lib/control/memo.h). That must change nothing: the search's final run,
- * largely replayed, must give the bits of a run made from scratch at the
- * equivalence factor the search found, step by step. For every hybrid
- * preset over US06 from cold (the cold-start factor on the replayed fuel),
- * one over WLTC 3b, the power split's hot US06 (deficit steps: trials at
- * other demands), with the
- * processor's lanes and with the scalar code, and the memo must have been
- * used (else the comparison proves nothing). */
+ * (lib/control/memo.h), and searches a step whose columns are all recorded
+ * on an outline of them. That must change nothing:
+ *  - the search's final run, largely replayed, gives the bits of a run made
+ *    from scratch at the equivalence factor the search found, step by step:
+ *    every hybrid preset over US06 from cold (the cold-start factor on the
+ *    replayed fuel), one over WLTC 3b, a cycle driven twice, the power
+ *    split's hot US06 (deficit steps: trials at other demands), with the
+ *    processor's lanes and with the scalar code; the memo must have been
+ *    used, and most steps searched on an outline (else this proves nothing);
+ *  - the whole search (its s, runs, results) is the same without the memo
+ *    (an allocator that refuses it);
+ *  - the outline has every field the search reads of a column as the full
+ *    layout has it, and a column laid out alone gives its candidates' bits;
+ *  - the memo's own rules (keys, room, clearing). */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -34,15 +40,16 @@ static void same_traces(const hev_state *a, const hev_state *b, int64_t n, const
                b[k].soc, a[k].fuel_rate_g_per_s, b[k].fuel_rate_g_per_s);
 }
 
-static void run_pair(hev_context *ctx, const char *preset, const char *cycle_name, int32_t ice_start, int lanes1) {
+static void run_pair(hev_context *ctx, const char *preset, const char *cycle_name, int32_t ice_start, int lanes1,
+                     int32_t repeat) {
   char what[160];
-  snprintf(what, sizeof what, "%s over %s, ice_start %d, %s", preset, cycle_name, (int)ice_start,
+  snprintf(what, sizeof what, "%s over %s x%d, ice_start %d, %s", preset, cycle_name, (int)repeat, (int)ice_start,
            lanes1 ? "scalar" : "lanes");
   hev_cycle *c;
   assert_int_equal(hev_cycle_builtin(ctx, cycle_name, &c), HEV_OK);
   hev_cycle_info info = HEV_CYCLE_INFO_INIT;
   assert_int_equal(hev_cycle_get_info(c, &info), HEV_OK);
-  int64_t n = info.n_samples - 1;
+  int64_t n = (int64_t)(info.n_samples - 1) * repeat;
   hev_state *ta = calloc((size_t)n, sizeof *ta), *tb = calloc((size_t)n, sizeof *tb);
   assert_non_null(ta);
   assert_non_null(tb);
@@ -55,6 +62,7 @@ static void run_pair(hev_context *ctx, const char *preset, const char *cycle_nam
   if (lanes1) v->pt.lanes = 1;
   hev_run_options o = HEV_RUN_OPTIONS_INIT;
   o.ice_start = ice_start;
+  o.repeat = repeat;
   o.charge_sustaining = 1;
   o.trace = ta;
   o.trace_capacity = n;
@@ -64,9 +72,10 @@ static void run_pair(hev_context *ctx, const char *preset, const char *cycle_nam
   a.struct_size = b.struct_size = sizeof a;
   assert_int_equal(hev_run(v, c, &o, &a, NULL, NULL), HEV_OK);
   assert_non_null(v->memo);
-  if (!(v->memo->replayed > v->memo->recorded))
-    fail_msg("%s: the memo replayed %lld columns, recorded %lld", what, (long long)v->memo->replayed,
-             (long long)v->memo->recorded);
+  assert_int_equal(v->memo_on, 0); /* a later hev_step costs in full */
+  if (!(v->memo->replayed > v->memo->recorded) || v->memo->outlined < n)
+    fail_msg("%s: the memo replayed %lld columns, recorded %lld, %lld steps on an outline", what,
+             (long long)v->memo->replayed, (long long)v->memo->recorded, (long long)v->memo->outlined);
   assert_true(a.cs_runs >= 3);
 
   /* from scratch at the s the search kept, no search, no memo */
@@ -83,10 +92,11 @@ static void run_pair(hev_context *ctx, const char *preset, const char *cycle_nam
       memcmp(&a.co2_g_per_km, &b.co2_g_per_km, sizeof a.co2_g_per_km))
     fail_msg("%s: fuel %.17g / %.17g g, SoC %.17g / %.17g", what, a.fuel_g, b.fuel_g, a.soc_end, b.soc_end);
   assert_int_equal(a.trace_deficit_steps, b.trace_deficit_steps);
-  printf("%-27s %-6s %s ice_start %d: %d runs, %lld columns replayed, %lld recorded, %.2f MiB, %d deficit steps\n",
-         preset, cycle_name, lanes1 ? "scalar" : "lanes ", (int)ice_start, (int)a.cs_runs,
-         (long long)v->memo->replayed, (long long)v->memo->recorded, (double)v->memo->used / 1048576.0,
-         (int)a.trace_deficit_steps);
+  printf("%-27s %-6s x%d %s ice_start %d: %d runs, %lld columns replayed, %lld recorded, %lld steps on an outline, "
+         "%.2f MiB, %d deficit steps\n",
+         preset, cycle_name, (int)repeat, lanes1 ? "scalar" : "lanes ", (int)ice_start, (int)a.cs_runs,
+         (long long)v->memo->replayed, (long long)v->memo->recorded, (long long)v->memo->outlined,
+         (double)v->memo->used / 1048576.0, (int)a.trace_deficit_steps);
   hev_vehicle_destroy(w);
   hev_vehicle_destroy(v);
   hev_spec_destroy(s);
@@ -101,12 +111,12 @@ static void replay_changes_nothing(void **state) {
   assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
   /* cold: the warm-up and the cold-start factor on the replayed fuel (the
    * cycles are short enough for valgrind) */
-  for (size_t i = 0; i < sizeof presets / sizeof *presets; i++) run_pair(ctx, presets[i], "us06", HEV_ICE_START_COLD, 0);
-  run_pair(ctx, "parallel-full-suv", "wltc3b", HEV_ICE_START_COLD, 0);
-  run_pair(ctx, "powersplit-full-hatchback", "us06", HEV_ICE_START_HOT, 0); /* deficit steps */
+  for (size_t i = 0; i < sizeof presets / sizeof *presets; i++) run_pair(ctx, presets[i], "us06", HEV_ICE_START_COLD, 0, 1);
+  run_pair(ctx, "parallel-full-suv", "wltc3b", HEV_ICE_START_COLD, 0, 1);
+  run_pair(ctx, "powersplit-full-hatchback", "us06", HEV_ICE_START_HOT, 0, 1); /* deficit steps */
+  run_pair(ctx, "parallel-phev-suv", "hwfet", HEV_ICE_START_COLD, 0, 2); /* a drive's records serve the next */
   /* the scalar code's replay */
-  run_pair(ctx, "parallel-full-suv", "us06", HEV_ICE_START_COLD, 1);
-  run_pair(ctx, "powersplit-full-hatchback", "us06", HEV_ICE_START_HOT, 1);
+  run_pair(ctx, "parallel-full-suv", "us06", HEV_ICE_START_COLD, 1, 1);
   hev_context_destroy(ctx);
 }
 
@@ -157,10 +167,149 @@ static void memo_keys_and_room(void **state) {
   assert_null(hev__memo_create(&a, 0, 4096));
 }
 
+
+/* An allocator that refuses the memo's pool (anything of 32 MiB or more):
+ * the search then runs without the memo. */
+static void *no_big_alloc(void *opaque, size_t size) {
+  (void)opaque;
+  return size >= ((size_t)32 << 20) ? NULL : malloc(size);
+}
+static void plain_free(void *opaque, void *p) {
+  (void)opaque;
+  free(p);
+}
+
+/* The whole search, not only its final run: the same s, runs and results
+ * with the memo as without it (the memo refused by the allocator). */
+static void search_with_and_without(void **state) {
+  (void)state;
+  hev_allocator al = {sizeof al, no_big_alloc, plain_free, NULL};
+  hev_context *with, *without;
+  assert_int_equal(hev_context_create(NULL, &with), HEV_OK);
+  assert_int_equal(hev_context_create(&al, &without), HEV_OK);
+  /* one of each architecture (valgrind runs this test too) */
+  const char *cycles[] = {"us06", "hwfet"}, *some[] = {"parallel-full-suv", "powersplit-full-hatchback",
+                                                        "series-rex-hatchback"};
+  for (size_t i = 0; i < sizeof some / sizeof *some; i++)
+    for (int k = 0; k < 2; k++) {
+      hev_summary r[2];
+      for (int m = 0; m < 2; m++) {
+        hev_context *ctx = m ? without : with;
+        hev_cycle *c;
+        hev_spec *s;
+        hev_vehicle *v;
+        assert_int_equal(hev_cycle_builtin(ctx, cycles[k], &c), HEV_OK);
+        assert_int_equal(hev_spec_from_preset(ctx, some[i], &s), HEV_OK);
+        assert_int_equal(hev_vehicle_create(ctx, s, &v), HEV_OK);
+        hev_run_options o = HEV_RUN_OPTIONS_INIT;
+        o.charge_sustaining = 1;
+        o.ice_start = HEV_ICE_START_COLD;
+        memset(&r[m], 0, sizeof r[m]);
+        r[m].struct_size = sizeof r[m];
+        assert_int_equal(hev_run(v, c, &o, &r[m], NULL, NULL), HEV_OK);
+        if (m) assert_null(v->memo);
+        else assert_true(v->memo != NULL && v->memo->replayed > 0);
+        hev_vehicle_destroy(v);
+        hev_spec_destroy(s);
+        hev_cycle_destroy(c);
+      }
+      if (memcmp(&r[0].s_const, &r[1].s_const, sizeof(double)) || r[0].cs_runs != r[1].cs_runs ||
+          r[0].cs_status != r[1].cs_status || memcmp(&r[0].fuel_g, &r[1].fuel_g, sizeof(double)) ||
+          memcmp(&r[0].soc_end, &r[1].soc_end, sizeof(double)))
+        fail_msg("%s over %s: s %.17g / %.17g, runs %d / %d, fuel %.17g / %.17g", some[i], cycles[k], r[0].s_const,
+                 r[1].s_const, (int)r[0].cs_runs, (int)r[1].cs_runs, r[0].fuel_g, r[1].fuel_g);
+    }
+  hev_context_destroy(with);
+  hev_context_destroy(without);
+}
+
+/* The outline of a step's columns has every field the search reads of a
+ * column as the full layout has it, and a column laid out alone in full
+ * (the chosen one) gives every candidate the bits of the full layout's. */
+static void outline_matches_the_full_layout(void **state) {
+  (void)state;
+  static const double speeds_kmh[] = {0.0, 3.0, 12.0, 35.0, 70.0, 120.0, 165.0};
+  static const double powers_kW[] = {-60.0, -8.0, -0.5, 0.0, 2.0, 12.0, 35.0, 80.0};
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  long compared = 0;
+  for (size_t i = 0; i < sizeof presets / sizeof *presets; i++) {
+    hev_spec *s;
+    hev_vehicle *v;
+    assert_int_equal(hev_spec_from_preset(ctx, presets[i], &s), HEV_OK);
+    assert_int_equal(hev_vehicle_create(ctx, s, &v), HEV_OK);
+    const hev__powertrain *pt = &v->pt;
+    int32_t max_cols = hev__hybrid_max_columns(pt), max_lev = hev__hybrid_max_levels(pt);
+    hev__column *full = calloc((size_t)max_cols, sizeof *full);
+    hev__op *ops = calloc((size_t)max_lev * (size_t)max_cols, sizeof *ops), op;
+    hev__hybrid_step hs_full;
+    assert_non_null(full);
+    assert_non_null(ops);
+    for (size_t a = 0; a < sizeof speeds_kmh / sizeof *speeds_kmh; a++)
+      for (size_t b = 0; b < sizeof powers_kW / sizeof *powers_kW; b++) {
+        hev__demand d;
+        d.speed_mps = speeds_kmh[a] / 3.6;
+        d.power_W = 1000.0 * powers_kW[b];
+        d.force_N = d.speed_mps > 0.0 ? d.power_W / d.speed_mps : 0.0;
+        double soc = 0.55, factor = 1.25;
+        int32_t n = hev__hybrid_columns(pt, &d, soc, 1.0, factor, v->hstep, v->cols);
+        memcpy(full, v->cols, (size_t)n * sizeof *full);
+        hs_full = *v->hstep;
+        int32_t m = hev__hybrid_columns_at(pt, &d, soc, 1.0, factor, v->hstep, v->cols, HEV__LAYOUT_OUTLINE);
+        assert_int_equal(m, n);
+        const hev__hybrid_step *ho = v->hstep;
+        assert_memory_equal(&ho->battery, &hs_full.battery, sizeof ho->battery);
+        assert_memory_equal(&ho->p_dis_lim_W, &hs_full.p_dis_lim_W, sizeof(double));
+        assert_memory_equal(&ho->p_chg_lim_W, &hs_full.p_chg_lim_W, sizeof(double));
+        assert_memory_equal(&ho->dcdc_hv_W, &hs_full.dcdc_hv_W, sizeof(double));
+        assert_int_equal(ho->n_traction, hs_full.n_traction);
+        for (int32_t c = 0; c < n; c++) {
+          const hev__column *o = &v->cols[c], *f = &full[c];
+          assert_int_equal(o->outline, 1);
+          assert_int_equal(f->outline, 0);
+          assert_int_equal(o->kind, f->kind);
+          assert_int_equal(o->mode, f->mode);
+          assert_int_equal(o->gear, f->gear);
+          assert_int_equal(o->n_levels, f->n_levels);
+          assert_int_equal(o->ice_on, f->ice_on);
+          assert_memory_equal(&o->w_ice, &f->w_ice, sizeof(double)); /* the tie-break */
+          assert_memory_equal(&o->fuel_factor, &f->fuel_factor, sizeof(double));
+          if (f->kind == HEV__COL_SERIES) assert_int_equal(o->n_tractions, f->n_tractions);
+        }
+        /* each column alone in full: its candidates as in the full layout */
+        hev__hybrid_columns(pt, &d, soc, 1.0, factor, v->hstep, v->cols); /* the reference, again */
+        int32_t at = 0;
+        for (int32_t c = 0; c < n; c++)
+          for (int32_t l = 0; l < v->cols[c].n_levels; l++) hev__hybrid_eval(pt, v->hstep, &v->cols[c], l, &ops[at++]);
+        at = 0;
+        for (int32_t c = 0; c < n; c++) {
+          assert_int_equal(hev__hybrid_columns_at(pt, &d, soc, 1.0, factor, v->hstep, v->cols, c), n);
+          assert_int_equal(v->cols[c].outline, 0);
+          assert_int_equal(v->cols[c].dead, full[c].dead);
+          for (int32_t l = 0; l < v->cols[c].n_levels; l++) {
+            hev__hybrid_eval(pt, v->hstep, &v->cols[c], l, &op);
+            if (memcmp(&op, &ops[at++], sizeof op) != 0)
+              fail_msg("%s, %.0f km/h, %.1f kW: column %d (kind %d) level %d differs alone", presets[i], speeds_kmh[a],
+                       powers_kW[b], (int)c, (int)full[c].kind, (int)l);
+            compared++;
+          }
+        }
+      }
+    free(ops);
+    free(full);
+    hev_vehicle_destroy(v);
+    hev_spec_destroy(s);
+  }
+  assert_true(compared > 10000);
+  hev_context_destroy(ctx);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(memo_keys_and_room),
+      cmocka_unit_test(outline_matches_the_full_layout),
       cmocka_unit_test(replay_changes_nothing),
+      cmocka_unit_test(search_with_and_without),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
