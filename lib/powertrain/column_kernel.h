@@ -460,11 +460,20 @@ HOT void FN(series_plan)(const hev__powertrain *pt, const hev__column *c, hk_sha
 /* Slots: the planetary machine, then the output machines. */
 HOT void FN(split_plan)(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, hk_shape sh,
                         V T_ice, FN(hk_plan) *restrict pl, FN(hk_cand) *restrict r OPARG) {
-  FN(ice_put)(pt, c, c->w_ice, T_ice, T_ice * c->w_ice, MFALSE, r OPPASS);
-  FN(ice_reserve)(c, T_ice, r);
   /* The planetary machine: speed by eq. 6 (looked up with the column),
    * reaction torque by eq. 5. */
   pl->t_pla = T_ice * c->pla_k;
+#if HK_LANES != 1
+  /* A block none of whose candidates the planetary machine can hold (a
+   * third of a power split's blocks) is out: slot 0's torque check (em_put)
+   * would fail in every lane, and nothing else of it is read. */
+  if (!ANY(AND(LE(pl->t_pla, c->pla_row.t_hi), GE(pl->t_pla, c->pla_row.t_lo)))) {
+    r->feasible = MFALSE;
+    return;
+  }
+#endif
+  FN(ice_put)(pt, c, c->w_ice, T_ice, T_ice * c->w_ice, MFALSE, r OPPASS);
+  FN(ice_reserve)(c, T_ice, r);
   /* The ring gives tau / (1 + tau) T_ICE at the final-drive input; the
    * output machines fill the rest. */
   FN(output_side)(pt, hs, c, sh, T_ice * c->ring_k, SPLAT(1.0), pl->given + 1, r OPPASS);
