@@ -776,7 +776,7 @@ typedef struct hev_summary {
   double loss_dcdc_kWh;         /**< DC/DC converter */
   double s_const;               /**< equivalence factor s_const used (eq. 11); 0 without a battery */
   int32_t ice_starts;           /**< ICE starts during the run */
-  int32_t cs_runs;              /**< runs of the charge-sustaining search (0 if not asked) */
+  int32_t cs_runs;              /**< runs of the charge-sustaining search (0 if not asked); the reported run is the most balanced, run once more (not counted) only when it was not the last or a trace, phases or a callback is asked for */
   int32_t cs_balanced;          /**< 1 if |delta_soc| met the tolerance, 0 if no s balances (see docs) */
   int32_t control_overrides;    /**< steps where no candidate the supervisor and ICE manager admit was
                                      feasible, so their restriction was set aside */

@@ -267,11 +267,15 @@ int hev_run(hev_vehicle *v, const hev_cycle *cycle, const hev_run_options *optio
       return st;
     }
   }
+  /* The run reported is the search's most balanced one: if that was its
+   * last, the vehicle's state is that run's, and it is run again only to
+   * give a trace, phases or the step callback. */
   int32_t runs = v->cs_runs;
-  st = hev__run_cycle(v, cycle, &io);
+  int again = !runs || trace || phases || sink || memcmp(&v->cs_last_s, &v->s_const, sizeof v->s_const) != 0;
+  if (again) st = hev__run_cycle(v, cycle, &io);
   hev__run_memo_close(v);
   v->phases_per_drive = hev__run_phases_per_drive(cycle);
-  v->cs_runs = runs ? runs + 1 : 0;
+  v->cs_runs = runs;
   if (summary) hev__vehicle_summary(v, summary);
   return st;
 }

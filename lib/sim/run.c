@@ -136,7 +136,7 @@ typedef struct cs_search {
 
 static int cs_balance(void *user, double s, double *g) {
   cs_search *c = user;
-  c->v->s_const = s;
+  c->v->s_const = c->v->cs_last_s = s;
   c->v->cs_runs++;
   int st = hev__run_cycle(c->v, c->cycle, NULL);
   *g = c->v->state.soc - c->v->soc0;

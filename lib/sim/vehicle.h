@@ -53,7 +53,8 @@ struct hev_vehicle {
   double soc0;        /* initial SoC of the run */
   double s_const;     /* equivalence factor in force (ecms.s_const, or the run's) */
   double soc0_spec, s_const_spec; /* the vehicle description's */
-  int32_t cs_runs, cs_balanced;   /* the last charge-sustaining search */
+  int32_t cs_runs, cs_balanced;   /* the last charge-sustaining search: its runs */
+  double cs_last_s;               /* the s of its last run (the vehicle's state is that run's) */
   int32_t cs_status;              /* enum hev_cs_status */
   double cs_s_lo, cs_g_lo, cs_s_hi, cs_g_hi; /* its runs closest to balance from each side */
   /* a charge-depleting run */
