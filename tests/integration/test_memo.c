@@ -13,6 +13,8 @@
  *    (an allocator that refuses it);
  *  - the outline has every field the search reads of a column as the full
  *    layout has it, and a column laid out alone gives its candidates' bits;
+ *  - without a trace the search's last run is not repeated when it is the one
+ *    reported, with the same summary;
  *  - the memo's own rules (keys, room, clearing). */
 #include <math.h>
 #include <setjmp.h>
@@ -304,12 +306,57 @@ static void outline_matches_the_full_layout(void **state) {
   hev_context_destroy(ctx);
 }
 
+/* Without a trace the search's last run, when it is the one reported, is
+ * not run again: the summary is the same, bit for bit, as with a trace
+ * (which makes the final run). */
+static void final_run_left_out(void **state) {
+  (void)state;
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  int left_out = 0;
+  for (size_t i = 0; i < sizeof presets / sizeof *presets; i++) {
+    hev_cycle *c;
+    hev_spec *s;
+    hev_vehicle *v;
+    assert_int_equal(hev_cycle_builtin(ctx, "us06", &c), HEV_OK);
+    assert_int_equal(hev_spec_from_preset(ctx, presets[i], &s), HEV_OK);
+    assert_int_equal(hev_vehicle_create(ctx, s, &v), HEV_OK);
+    hev_cycle_info info = HEV_CYCLE_INFO_INIT;
+    assert_int_equal(hev_cycle_get_info(c, &info), HEV_OK);
+    hev_state *tr = calloc((size_t)info.n_samples, sizeof *tr);
+    assert_non_null(tr);
+    tr[0].struct_size = sizeof *tr;
+    hev_summary a, b;
+    memset(&a, 0, sizeof a);
+    memset(&b, 0, sizeof b);
+    a.struct_size = b.struct_size = sizeof a;
+    hev_run_options o = HEV_RUN_OPTIONS_INIT;
+    o.charge_sustaining = 1;
+    assert_int_equal(hev_run(v, c, &o, &a, NULL, NULL), HEV_OK); /* no trace */
+    left_out += memcmp(&v->cs_last_s, &a.s_const, sizeof a.s_const) == 0;
+    o.trace = tr;
+    o.trace_capacity = info.n_samples - 1;
+    assert_int_equal(hev_run(v, c, &o, &b, NULL, NULL), HEV_OK);
+    if (memcmp(&a, &b, sizeof a) != 0)
+      fail_msg("%s: the summary without a trace differs (fuel %.17g / %.17g g, runs %d / %d)", presets[i], a.fuel_g,
+               b.fuel_g, (int)a.cs_runs, (int)b.cs_runs);
+    assert_true(a.cs_runs >= 2);
+    free(tr);
+    hev_vehicle_destroy(v);
+    hev_spec_destroy(s);
+    hev_cycle_destroy(c);
+  }
+  assert_true(left_out >= 3); /* the case this tests does occur */
+  hev_context_destroy(ctx);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(memo_keys_and_room),
       cmocka_unit_test(outline_matches_the_full_layout),
       cmocka_unit_test(replay_changes_nothing),
       cmocka_unit_test(search_with_and_without),
+      cmocka_unit_test(final_run_left_out),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
