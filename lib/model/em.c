@@ -375,6 +375,8 @@ int hev__em_build(hev__em *em, const hev__em_params *p, const hev__alloc *a, hev
   em->max_speed_radps = p->max_speed_rpm * RPM;
   em->reduction = p->reduction;
   em->coupling_efficiency = p->coupling_efficiency;
+  em->shaft_motor_k = 1.0 / (p->reduction * p->coupling_efficiency);
+  em->shaft_gen_k = p->coupling_efficiency / p->reduction;
   em->max_motor_power_W = p->max_motor_power_W;
   em->max_generator_power_W = p->max_generator_power_W;
 
@@ -510,7 +512,7 @@ double hev__em_electric_power(const hev__em *em, double w_radps, double T_Nm) {
   return isfinite(P_el) ? P_el : 0.0;
 }
 
-void hev__em_row_at(const hev__em *em, double w_radps, hev__em_row *row) {
+void hev__em_row_at_limits(const hev__em *em, double w_radps, double mot, double gen, hev__em_row *row) {
   double w = w_radps < 0.0 ? -w_radps : w_radps; /* section 5: the map at (|w|, T sign(w)) */
   /* fmin(fmin(fmax(w, 0), max speed) * inv_dspeed, n_speed - 1): NaN and
    * -0 read as +0 as fmax gives them, then nothing is NaN */
@@ -524,11 +526,17 @@ void hev__em_row_at(const hev__em *em, double w_radps, hev__em_row *row) {
   row->flip = w_radps < 0.0;
   row->k_torque = row->flip ? -em->inv_dtorque : em->inv_dtorque; /* (-T) k = T (-k) exactly */
   row->w = w_radps;
-  double lo, hi, tol = FEAS_TOL * em->max_torque_Nm;
-  hev__em_torque_range(em, w_radps, &lo, &hi);
+  /* hev__em_torque_range from the full-load torques */
+  double tol = FEAS_TOL * em->max_torque_Nm;
+  double lo = w_radps < 0.0 ? -mot : gen, hi = w_radps < 0.0 ? -gen : mot;
   row->t_lo = lo - tol;
   row->t_hi = hi + tol;
   row->speed_ok = isfinite(w_radps) && fabs(w_radps) <= speed_limit(em);
+}
+
+void hev__em_row_at(const hev__em *em, double w_radps, hev__em_row *row) {
+  hev__em_row_at_limits(em, w_radps, hev__em_max_motor_torque(em, w_radps), hev__em_max_generator_torque(em, w_radps),
+                        row);
 }
 
 /* Section 1: power-consistent reduction, coupling losses in the direction

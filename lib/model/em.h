@@ -47,6 +47,7 @@ typedef struct hev__em_params {
 typedef struct hev__em {
   double rated_power_W, max_torque_Nm, base_speed_radps, max_speed_radps;
   double reduction, coupling_efficiency;
+  double shaft_motor_k, shaft_gen_k; /* machine torque per shaft torque, 1 / (reduction eta) and eta / reduction */
   double max_motor_power_W, max_generator_power_W;
   double peak_efficiency; /* of the built map */
   /* uniform grids, machine side: w_i = i * dspeed (0 .. max speed),
@@ -125,6 +126,10 @@ typedef struct hev__em_row {
   double t_lo, t_hi;     /* torque range at w, widened by the tolerance */
 } hev__em_row;
 void hev__em_row_at(const hev__em *em, double w_radps, hev__em_row *row);
+/* The same with the full-load torques at w given (hev__em_max_motor_torque
+ * and hev__em_max_generator_torque at w: a caller that has them). */
+void hev__em_row_at_limits(const hev__em *em, double w_radps, double motor_Nm, double generator_Nm,
+                           hev__em_row *row);
 
 static inline double hev__em_row_efficiency(const hev__em *em, const hev__em_row *r, double T_Nm) {
   double y = T_Nm * r->k_torque + HEV__EM_TORQUE_HALF, top = (double)(em->n_torque - 1);

@@ -44,30 +44,25 @@ int32_t hev__hybrid_max_columns(const hev__powertrain *pt) {
 
 /* ------------------------------------------------------------ machines */
 
-/* Largest shaft power a machine can deliver (dir > 0) or absorb (dir < 0)
- * at shaft speed w_shaft, as a magnitude (through its reduction and
- * coupling efficiency). */
-static double em_shaft_limit(const hev__powertrain *pt, int32_t pos, double w_shaft, int dir) {
+/* Machine pos at shaft speed w_shaft, for a column: the largest shaft power
+ * it can deliver and absorb there (magnitudes, through its reduction and
+ * coupling efficiency), its torque factors and its map row, from one
+ * look-up of its full-load torques. */
+static hev__em_node node(const hev__powertrain *pt, int32_t pos, double w_shaft) {
   const hev__em *em = &pt->em[pos];
   double wm = em->reduction * w_shaft;
-  if (!(fabs(wm) <= em->max_speed_radps * (1.0 + TOL))) return 0.0;
-  if (w_shaft <= 0.0) return 0.0;
-  if (dir > 0) return hev__em_max_motor_torque(em, wm) * wm * em->coupling_efficiency;
-  return -hev__em_max_generator_torque(em, wm) * wm / em->coupling_efficiency;
-}
-
-/* Machine pos at shaft speed w_shaft, for a column. */
-static hev__em_node node(const hev__powertrain *pt, int32_t pos, double w_shaft) {
+  double mot = hev__em_max_motor_torque(em, wm), gen = hev__em_max_generator_torque(em, wm);
+  int turning = fabs(wm) <= em->max_speed_radps * (1.0 + TOL) && w_shaft > 0.0; /* else no power */
   hev__em_node e;
   e.pos = pos;
   e.next = -1;
   e.w_shaft = w_shaft;
-  e.cap_motor = em_shaft_limit(pt, pos, w_shaft, 1);
-  e.cap_gen = em_shaft_limit(pt, pos, w_shaft, -1);
+  e.cap_motor = turning ? mot * wm * em->coupling_efficiency : 0.0;
+  e.cap_gen = turning ? -gen * wm / em->coupling_efficiency : 0.0;
   e.inv_w_shaft = w_shaft > 0.0 ? 1.0 / w_shaft : 0.0;
-  e.motor_k = 1.0 / (pt->em[pos].reduction * pt->em[pos].coupling_efficiency);
-  e.gen_k = pt->em[pos].coupling_efficiency / pt->em[pos].reduction;
-  hev__em_row_at(&pt->em[pos], pt->em[pos].reduction * w_shaft, &e.row);
+  e.motor_k = em->shaft_motor_k;
+  e.gen_k = em->shaft_gen_k;
+  hev__em_row_at_limits(em, wm, mot, gen, &e.row);
   return e;
 }
 
