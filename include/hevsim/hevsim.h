@@ -57,12 +57,13 @@
  * created in (malloc/free by default, and for a NULL context). hev_step()
  * and hev_run() never allocate, except once per vehicle: the CVODE
  * workspace, the first time a run asks for HEV_INTEGRATOR_CVODE, and the
- * memo of the charge-sustaining search (up to 64 MiB of address space, of
- * which the presets use 2 to 52 MiB on US06 and WLTC; docs/performance.md),
+ * memo of the charge-sustaining search (control.cs_memo_MiB of address space,
+ * 64 MiB by default, of which the presets use 2 to 52 MiB on US06 and WLTC;
+ * docs/performance.md),
  * the first time a hybrid runs with charge_sustaining (and again for a
  * longer cycle). If that allocation fails, the search runs without the
  * memo and gives the same results. An allocator that commits what it
- * returns pays for the whole 64 MiB.
+ * returns pays for the whole of it; control.cs_memo_MiB = 0 makes none.
  */
 #ifndef HEVSIM_H
 #define HEVSIM_H

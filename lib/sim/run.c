@@ -100,23 +100,22 @@ int hev__run_cycle(struct hev_vehicle *v, const struct hev_cycle *c, const hev__
   return HEV_OK;
 }
 
-/* Records of a search's memo at most: a WLTC of the presets needs 6 MiB
- * (the parallel hybrids) to 52 MiB (the power split's 25 ICE speeds); the
- * steps beyond are costed in full. The pool is taken, not cleared: with an
- * allocator that maps pages on first use only the part used is resident.
- * It stays with the vehicle, so that the next search does not map it
- * again. */
-#define MEMO_BYTES ((size_t)64 << 20)
-
+/* The memo's pool is control.cs_memo_MiB (v->memo_bytes): a WLTC of the
+ * presets needs 6 MiB (the parallel hybrids) to 52 MiB (the power split's 25
+ * ICE speeds); the steps beyond are costed in full. The pool is taken, not
+ * cleared: with an allocator that maps pages on first use only the part
+ * used is resident. It stays with the vehicle, so that the next search does
+ * not map it again. */
 void hev__run_memo_open(struct hev_vehicle *v, const struct hev_cycle *c) {
   int32_t steps = c->n - 1;
   v->memo_on = 0;
-  if (!v->pt.hybrid) return;
-  if (v->memo && v->memo->cap_steps < steps) { /* a longer cycle than the memo's */
+  if (v->memo && (v->memo->cap_steps < steps || v->memo->cap != v->memo_bytes)) {
+    /* a longer cycle than the memo's, or another size (a fleet's next row) */
     hev__memo_destroy(&v->alloc, v->memo);
     v->memo = NULL;
   }
-  if (!v->memo) v->memo = hev__memo_create(&v->alloc, steps, MEMO_BYTES);
+  if (!v->pt.hybrid || v->memo_bytes == 0) return;
+  if (!v->memo) v->memo = hev__memo_create(&v->alloc, steps, v->memo_bytes);
   if (!v->memo) return; /* no memory: every step costed in full, the same results */
   hev__memo_clear(v->memo, steps);
   v->memo_on = 1;

@@ -74,6 +74,7 @@ struct hev_vehicle {
   double ambient_spec_C;    /* the vehicle description's ambient_C (pt.thermal.ambient_C is the run's) */
   struct hev__cvode *cvode; /* created by the first run that asks for CVODE */
   struct hev__memo *memo;   /* charge-sustaining runs' memo of their steps (control/memo.h), made by the first */
+  size_t memo_bytes;        /* control.cs_memo_MiB: its pool (0: none) */
   int32_t memo_on;          /* a charge-sustaining run uses it */
   int32_t memo_step;        /* the step of the cycle being run, its key there */
 };

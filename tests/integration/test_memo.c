@@ -15,6 +15,7 @@
  *    layout has it, and a column laid out alone gives its candidates' bits;
  *  - without a trace the search's last run is not repeated when it is the one
  *    reported, with the same summary;
+ *  - control.cs_memo_MiB: none, or too small for the cycle, the same results;
  *  - the memo's own rules (keys, room, clearing). */
 #include <math.h>
 #include <setjmp.h>
@@ -350,6 +351,50 @@ static void final_run_left_out(void **state) {
   hev_context_destroy(ctx);
 }
 
+/* control.cs_memo_MiB: 0 makes no memo, 1 MiB fills up within the first
+ * run of a power split's US06 (the steps beyond are costed in full, the
+ * outline of a step not recorded gives up); the results are those of the
+ * default 64 MiB. */
+static void memo_size_key(void **state) {
+  (void)state;
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  hev_cycle *c;
+  assert_int_equal(hev_cycle_builtin(ctx, "us06", &c), HEV_OK);
+  const double mib[3] = {64.0, 0.0, 1.0};
+  hev_summary r[3];
+  for (int k = 0; k < 3; k++) {
+    hev_spec *s;
+    hev_vehicle *v;
+    assert_int_equal(hev_spec_from_preset(ctx, "powersplit-full-hatchback", &s), HEV_OK);
+    assert_int_equal(hev_spec_set(s, "control.cs_memo_MiB", mib[k]), HEV_OK);
+    assert_int_equal(hev_vehicle_create(ctx, s, &v), HEV_OK);
+    hev_run_options o = HEV_RUN_OPTIONS_INIT;
+    o.charge_sustaining = 1;
+    memset(&r[k], 0, sizeof r[k]);
+    r[k].struct_size = sizeof r[k];
+    assert_int_equal(hev_run(v, c, &o, &r[k], NULL, NULL), HEV_OK);
+    if (k == 1) assert_null(v->memo);
+    if (k == 2) {
+      assert_non_null(v->memo);
+      assert_true(v->memo->cap == ((size_t)1 << 20) && v->memo->used <= v->memo->cap);
+      assert_true(v->memo->used > v->memo->cap / 2 && v->memo->replayed > 0);
+    }
+    if (k > 0 && memcmp(&r[k], &r[0], sizeof r[0]) != 0)
+      fail_msg("control.cs_memo_MiB %g: fuel %.17g g, s %.17g, runs %d; 64 MiB: %.17g g, s %.17g, runs %d", mib[k],
+               r[k].fuel_g, r[k].s_const, (int)r[k].cs_runs, r[0].fuel_g, r[0].s_const, (int)r[0].cs_runs);
+    hev_vehicle_destroy(v);
+    hev_spec_destroy(s);
+  }
+  hev_spec *s;
+  assert_int_equal(hev_spec_from_preset(ctx, "powersplit-full-hatchback", &s), HEV_OK);
+  assert_int_equal(hev_spec_set(s, "control.cs_memo_MiB", 4097.0), HEV_ERR_RANGE);
+  assert_int_equal(hev_spec_set(s, "control.cs_memo_MiB", 1.5), HEV_ERR_RANGE);
+  hev_spec_destroy(s);
+  hev_cycle_destroy(c);
+  hev_context_destroy(ctx);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(memo_keys_and_room),
@@ -357,6 +402,7 @@ int main(void) {
       cmocka_unit_test(replay_changes_nothing),
       cmocka_unit_test(search_with_and_without),
       cmocka_unit_test(final_run_left_out),
+      cmocka_unit_test(memo_size_key),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
