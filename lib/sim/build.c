@@ -155,7 +155,7 @@ static int build_hybrid(struct hev_vehicle *v, const struct hev_spec *s, hev__er
   im->start_only_when_forced = 0;
   pt->n_ice_power = (int32_t)hev__spec_num(s, HEV__K_CTRL_ICE_POWERS);
   pt->n_ice_speed = (int32_t)hev__spec_num(s, HEV__K_CTRL_ICE_SPEEDS);
-  v->memo_bytes = (size_t)hev__spec_num(s, HEV__K_CTRL_CS_MEMO) << 20;
+  v->memo_bytes = (size_t)hev__spec_num(s, HEV__K_CTRL_CS_MEMO) << 20; /* <= 2 GiB: fits a 32-bit size_t */
   v->soc0 = v->soc0_spec = hev__spec_num(s, HEV__K_BAT_SOC0);
   v->s_const = v->s_const_spec = pt->ecms.s_const;
   for (int32_t m = 0; m < HEV__PM_COUNT; m++) hev__layout_availability(&pt->layout, m, &pt->avail[m]);

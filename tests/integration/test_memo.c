@@ -388,7 +388,7 @@ static void memo_size_key(void **state) {
   }
   hev_spec *s;
   assert_int_equal(hev_spec_from_preset(ctx, "powersplit-full-hatchback", &s), HEV_OK);
-  assert_int_equal(hev_spec_set(s, "control.cs_memo_MiB", 4097.0), HEV_ERR_RANGE);
+  assert_int_equal(hev_spec_set(s, "control.cs_memo_MiB", 2049.0), HEV_ERR_RANGE);
   assert_int_equal(hev_spec_set(s, "control.cs_memo_MiB", 1.5), HEV_ERR_RANGE);
   hev_spec_destroy(s);
   hev_cycle_destroy(c);
