@@ -78,13 +78,10 @@ static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const he
     int replay = rec && rec->n_levels == col->n_levels && col->fuel_factor > 0.0 && col->fuel_factor < INFINITY;
     if (outline && !replay) return 0;
     int dead = replay ? rec->dead : col->dead;
-    if (dead) { /* every candidate infeasible (the column's machines: hev__column.dead) */
-      if (!replay) {
-        hev__hybrid_eval_column(pt, hs, col, ws);
-        if (rec) hev__memo_keep(memo, ms, c, col->n_levels, 1, ws);
-      }
-      st->candidates += col->n_levels;
-      continue; /* nothing to offer */
+    st->candidates += col->n_levels;
+    if (dead) { /* every candidate infeasible (a machine beyond its speed limit): nothing to cost or offer */
+      if (rec && !replay) hev__memo_keep(memo, ms, c, col->n_levels, 1, ws);
+      continue;
     }
     if (replay) {
       hev__hybrid_replay_column(pt, hs, col, rec, ws);
@@ -93,7 +90,6 @@ static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const he
       hev__hybrid_eval_column(pt, hs, col, ws);
       if (rec) hev__memo_keep(memo, ms, c, col->n_levels, 0, ws);
     }
-    st->candidates += col->n_levels;
     /* Pass k's best so far: an infinite cost is none (every cost offered
      * is finite, so the first candidate of a pass is taken). */
     int32_t best[3] = {-1, -1, -1}, gear[3] = {0, 0, 0};

@@ -389,7 +389,13 @@ static void memo_size_key(void **state) {
   hev_spec *s;
   assert_int_equal(hev_spec_from_preset(ctx, "powersplit-full-hatchback", &s), HEV_OK);
   assert_int_equal(hev_spec_set(s, "control.cs_memo_MiB", 2049.0), HEV_ERR_RANGE);
+  const char *e = hev_spec_error(s);
+  if (!strstr(e, "control.cs_memo_MiB") || !strstr(e, "2049") || !strstr(e, "2048"))
+    fail_msg("the refusal names the key, the value and the rule: %s", e);
   assert_int_equal(hev_spec_set(s, "control.cs_memo_MiB", 1.5), HEV_ERR_RANGE);
+  e = hev_spec_error(s);
+  if (!strstr(e, "control.cs_memo_MiB") || !strstr(e, "1.5") || !strstr(e, "whole"))
+    fail_msg("the refusal names the key, the value and the rule: %s", e);
   hev_spec_destroy(s);
   hev_cycle_destroy(c);
   hev_context_destroy(ctx);
