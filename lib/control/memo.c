@@ -92,3 +92,16 @@ void hev__memo_keep(hev__memo *m, hev__memo_step *s, int32_t col, int32_t n_leve
   s->cols[col].n_levels = n_levels;
   m->recorded++;
 }
+
+const hev__op_record *hev__memo_chosen(const hev__memo_step *s, int32_t col, int32_t level) {
+  if (!s || !s->chosen || s->chosen_col != col || s->chosen_level != level) return NULL;
+  return s->chosen;
+}
+
+hev__op_record *hev__memo_choose(hev__memo *m, hev__memo_step *s, int32_t col, int32_t level) {
+  if (!s || col < 0 || col >= s->n_cols) return NULL;
+  if (!s->chosen && !(s->chosen = take(m, sizeof *s->chosen))) return NULL;
+  s->chosen_col = col;
+  s->chosen_level = level;
+  return s->chosen;
+}

@@ -5,7 +5,9 @@
  * cold-start factor) and on the controller's admission. The rest, the
  * powertrain's answer to the step's demand, is recorded by the run that
  * first costs a column and replayed by the next ones (hev__cand_record):
- * the same numbers, without the power distribution and the maps. Keyed by
+ * the same numbers, without the power distribution and the maps; so is the
+ * step's chosen candidate (hev__op_record), whose full evaluation a later
+ * run that chooses it again replays. Keyed by
  * the step of the cycle and checked against its demand, so a step whose
  * demand differs (a deficit step's trials) is costed in full.
  * Made once per vehicle, by its first charge-sustaining run (again for a
@@ -25,6 +27,10 @@ typedef struct hev__memo_step {
   double key[4];          /* speed, force, power (bits), the DC/DC's HV power */
   int32_t n_cols;         /* 0: not reached yet */
   hev__cand_record *cols; /* n_cols, from the pool (NULL: no room) */
+  /* the candidate the last run to keep one chose, and its record (from the
+   * pool; NULL: none yet, or no room) */
+  int32_t chosen_col, chosen_level;
+  hev__op_record *chosen;
 } hev__memo_step;
 
 typedef struct hev__memo {
@@ -35,6 +41,7 @@ typedef struct hev__memo {
   size_t used, cap;
   int64_t recorded, replayed; /* columns, since the memo was made (for the tests and benchmarks) */
   int64_t outlined;           /* steps searched on an outline of their columns (step.c) */
+  int64_t chosen_replayed;    /* steps whose chosen candidate was replayed from its record (step.c) */
 } hev__memo;
 
 /* A memo for n_steps steps with at most budget_bytes of records; NULL when
@@ -53,5 +60,13 @@ int hev__memo_seen(const hev__memo *m, int32_t k, const hev__demand *d);
  * was dead, nothing else is kept) of step s, if there is room. */
 void hev__memo_keep(hev__memo *m, hev__memo_step *s, int32_t col, int32_t n_levels, int dead,
                     const hev__cand_soa *ws);
+
+/* Step s's record of candidate `level` of column col, if it is the one kept
+ * there last; else NULL. */
+const hev__op_record *hev__memo_chosen(const hev__memo_step *s, int32_t col, int32_t level);
+/* Room for the record of step s's chosen candidate (col, level), to be
+ * filled by hev__hybrid_eval_kept; it replaces the one kept before. NULL
+ * if there is no room. */
+hev__op_record *hev__memo_choose(hev__memo *m, hev__memo_step *s, int32_t col, int32_t level);
 
 #endif /* HEV_CONTROL_MEMO_H */

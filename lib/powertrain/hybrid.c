@@ -230,19 +230,25 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
   /* DEEP(c): column c gets its machines and ICE row (the outline gives
    * every column its kind, levels, speeds and ICE state only) */
 #define DEEP(c) (deep == HEV__LAYOUT_FULL || (c) - cols == deep)
-  hs->demand = *d;
-  hs->w_wheel = d->speed_mps / pt->wheel_radius_m;
-  hs->w_fd = hs->w_wheel * pt->fd.ratio;
-  hs->p_dis_max_W = hev__battery_max_discharge_power(&pt->battery, soc, dt);
-  hs->p_chg_max_W = hev__battery_max_charge_power(&pt->battery, soc, dt);
-  hs->p_dis_lim_W = hs->p_dis_max_W * (1.0 + TOL) + TOL; /* with the tolerance: once a step, not a candidate */
-  hs->p_chg_lim_W = hs->p_chg_max_W * (1.0 + TOL) + TOL;
-  hev__battery_point_at(&pt->battery, soc, &hs->battery);
-  hs->dcdc_hv_W = hev__eps_dcdc_hv_power(&pt->eps, pt->eps.lv_load_W);
-  hs->dcdc_loss_W = hev__eps_dcdc_loss(&pt->eps);
-  /* demand at the final-drive and gearbox inputs if only those drive */
-  hs->p_fd_in_W = hev__engine_side_power(d->power_W, pt->fd.efficiency);
-  for (int32_t g = 0; g < pt->gb.n_gears; g++) hs->p_gb_in_W[g] = hev__engine_side_power(hs->p_fd_in_W, pt->gb.efficiency);
+  if (deep >= 0) {
+    /* one column after the step's outline: its shared part is in hs already */
+    assert(memcmp(&hs->demand, d, sizeof *d) == 0);
+  } else {
+    hs->demand = *d;
+    hs->w_wheel = d->speed_mps / pt->wheel_radius_m;
+    hs->w_fd = hs->w_wheel * pt->fd.ratio;
+    hs->p_dis_max_W = hev__battery_max_discharge_power(&pt->battery, soc, dt);
+    hs->p_chg_max_W = hev__battery_max_charge_power(&pt->battery, soc, dt);
+    hs->p_dis_lim_W = hs->p_dis_max_W * (1.0 + TOL) + TOL; /* with the tolerance: once a step, not a candidate */
+    hs->p_chg_lim_W = hs->p_chg_max_W * (1.0 + TOL) + TOL;
+    hev__battery_point_at(&pt->battery, soc, &hs->battery);
+    hs->dcdc_hv_W = hev__eps_dcdc_hv_power(&pt->eps, pt->eps.lv_load_W);
+    hs->dcdc_loss_W = hev__eps_dcdc_loss(&pt->eps);
+    /* demand at the final-drive and gearbox inputs if only those drive */
+    hs->p_fd_in_W = hev__engine_side_power(d->power_W, pt->fd.efficiency);
+    for (int32_t g = 0; g < pt->gb.n_gears; g++)
+      hs->p_gb_in_W[g] = hev__engine_side_power(hs->p_fd_in_W, pt->gb.efficiency);
+  }
   hs->n_traction = 0;
   hs->n_nodes = 0;
   for (int32_t p = 0; p < HEV_EM_COUNT; p++) hs->node_first[p] = -1;
@@ -434,9 +440,45 @@ HOT void eval_1(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
 
 void hev__hybrid_eval(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, int32_t level,
                       hev__op *op) {
+  hev__hybrid_eval_kept(pt, hs, c, level, op, NULL);
+}
+
+void hev__hybrid_eval_kept(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, int32_t level,
+                           hev__op *op, hev__op_record *rec) {
   assert(!c->outline); /* an outline has no machines to cost */
   hk_cand_1 r;
   eval_1(pt, hs, c, c->kind, level, &r, op);
+  if (rec) { /* eval_1 reads nothing of the battery's state, nor the fuel factor but for fuel_g_per_s */
+    rec->op = *op;
+    rec->fuel_map_g_per_s = r.fuel_map_g_per_s;
+    rec->ice_power_W = r.ice_power_W;
+    rec->sum_el_W = r.sum_el_W;
+    rec->battery_power_W = r.battery_power_W;
+    rec->feasible = r.feasible;
+    rec->preferred = r.preferred;
+    rec->ice_on = r.ice_on;
+    rec->gear = r.gear;
+  }
+  battery_1(pt, hs, &r, op);
+}
+
+void hev__hybrid_eval_replay(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                             const hev__op_record *rec, hev__op *op) {
+  assert(c->fuel_factor > 0.0 && c->fuel_factor < INFINITY);
+  hk_cand_1 r;
+  *op = rec->op;
+  r.feasible = rec->feasible;
+  r.preferred = rec->preferred;
+  r.ice_on = rec->ice_on;
+  r.gear = rec->gear;
+  r.fuel_map_g_per_s = rec->fuel_map_g_per_s;
+  /* ice_put's SEL(fuel_cut, 0, factor * map) with the cut's map fuel 0: a
+   * finite factor > 0 gives the same bits */
+  r.fuel_g_per_s = c->fuel_factor * rec->fuel_map_g_per_s;
+  r.ice_power_W = rec->ice_power_W;
+  r.sum_el_W = rec->sum_el_W;
+  r.battery_power_W = rec->battery_power_W;
+  r.battery_chem_W = 0.0;
   battery_1(pt, hs, &r, op);
 }
 

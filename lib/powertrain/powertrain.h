@@ -277,8 +277,10 @@ int32_t hev__hybrid_columns(const hev__powertrain *pt, const hev__demand *d, dou
  * outline: kind, mode, gear, levels, ICE state and speed, fuel factor, the
  * series traction parts counted, dead = 0; no machine nodes, no ICE row,
  * nothing a candidate could be costed with). The step's shared part (hs:
- * speeds, battery point and limits, DC/DC, demands) is always complete.
- * For a memo's replay (control/memo.h), which needs no more. */
+ * speeds, battery point and limits, DC/DC, demands) is always complete; a
+ * column's index must follow the outline (or full layout) of the same step (d, soc, dt_s),
+ * whose shared part it keeps. For a memo's replay (control/memo.h), which
+ * needs no more. */
 #define HEV__LAYOUT_FULL (-1)
 #define HEV__LAYOUT_OUTLINE (-2)
 int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, double soc, double dt_s,
@@ -288,6 +290,26 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
  * answer (eqs. A7-A12). Infeasible candidates have feasible = 0. */
 void hev__hybrid_eval(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, int32_t level,
                       hev__op *op);
+/* A candidate's answer as far as it does not depend on the battery's state
+ * or the ICE's temperature: hev__hybrid_eval's before eqs. A7-A12 and the
+ * cold-start factor. A search's memo keeps the chosen candidate's of each
+ * step (control/memo.h), so that a later run that chooses it again needs
+ * neither the column in full nor the machines. */
+typedef struct hev__op_record {
+  hev__op op; /* the machines, ICE and driveline; its battery fields not yet */
+  double fuel_map_g_per_s, ice_power_W, sum_el_W, battery_power_W;
+  int32_t feasible, preferred, ice_on, gear;
+} hev__op_record;
+/* hev__hybrid_eval that also keeps that part in *rec (NULL: none). */
+void hev__hybrid_eval_kept(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, int32_t level,
+                           hev__op *op, hev__op_record *rec);
+/* The candidate of rec in full at this step's state: the numbers
+ * hev__hybrid_eval gives for the candidate rec was kept from (the same
+ * column of the same demand), with c->fuel_factor (finite and > 0, as for
+ * hev__hybrid_replay_column) and the step's battery (hs, an outline's is
+ * enough). */
+void hev__hybrid_eval_replay(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                             const hev__op_record *rec, hev__op *op);
 /* Every candidate of column c, only what the optimiser needs, into out:
  * the same numbers hev__hybrid_eval gives (it is the same code). */
 void hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,

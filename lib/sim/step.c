@@ -208,8 +208,17 @@ static int choose(struct hev_vehicle *v, const hev__demand *d, const hev__sup_de
       found = hev__optimise_choose(pt, v->hstep, v->cols, n, sd, id, s_per_lhv, &v->cand, v->memo, ms, 1, &ch, &stats);
     if (found >= 0) v->memo->outlined++;
     if (found == 1) {
-      hev__hybrid_columns_at(pt, d, soc, dt, cold, v->hstep, v->cols, ch.col);
-      hev__hybrid_eval(pt, v->hstep, &v->cols[ch.col], ch.level, out);
+      /* the chosen candidate: replayed if an earlier run chose it too, else
+       * its column laid out in full, evaluated and kept */
+      const hev__op_record *rec = hev__memo_chosen(ms, ch.col, ch.level);
+      if (rec) {
+        hev__hybrid_eval_replay(pt, v->hstep, &v->cols[ch.col], rec, out);
+        v->memo->chosen_replayed++;
+      } else {
+        hev__hybrid_columns_at(pt, d, soc, dt, cold, v->hstep, v->cols, ch.col);
+        hev__hybrid_eval_kept(pt, v->hstep, &v->cols[ch.col], ch.level, out,
+                              hev__memo_choose(v->memo, ms, ch.col, ch.level));
+      }
       out->admitted = ch.admitted;
     }
   }
@@ -217,7 +226,13 @@ static int choose(struct hev_vehicle *v, const hev__demand *d, const hev__sup_de
     stats.candidates = stats.feasible = stats.replayed = 0;
     int32_t n = hev__hybrid_columns(pt, d, soc, dt, cold, v->hstep, v->cols);
     hev__memo_step *ms = v->memo_on ? hev__memo_step_at(v->memo, v->memo_step, d, v->hstep->dcdc_hv_W, n) : NULL;
-    found = hev__optimise_columns(pt, v->hstep, v->cols, n, sd, id, s_per_lhv, &v->cand, v->memo, ms, out, &stats);
+    hev__choice ch;
+    found = hev__optimise_choose(pt, v->hstep, v->cols, n, sd, id, s_per_lhv, &v->cand, v->memo, ms, 0, &ch, &stats);
+    if (found == 1) { /* as hev__optimise_columns, the chosen candidate kept for the next runs */
+      hev__hybrid_eval_kept(pt, v->hstep, &v->cols[ch.col], ch.level, out,
+                            ms ? hev__memo_choose(v->memo, ms, ch.col, ch.level) : NULL);
+      out->admitted = ch.admitted;
+    }
   }
   *evaluated += stats.candidates;
   *n_feasible = stats.feasible;

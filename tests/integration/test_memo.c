@@ -13,6 +13,9 @@
  *    (an allocator that refuses it);
  *  - the outline has every field the search reads of a column as the full
  *    layout has it, and a column laid out alone gives its candidates' bits;
+ *    a candidate's record (the chosen one's, which a later run replays when
+ *    it chooses it again) gives them at another battery state and
+ *    cold-start factor;
  *  - without a trace the search's last run is not repeated when it is the one
  *    reported, with the same summary;
  *  - control.cs_memo_MiB: none, or too small for the cycle, the same results;
@@ -76,9 +79,11 @@ static void run_pair(hev_context *ctx, const char *preset, const char *cycle_nam
   assert_int_equal(hev_run(v, c, &o, &a, NULL, NULL), HEV_OK);
   assert_non_null(v->memo);
   assert_int_equal(v->memo_on, 0); /* a later hev_step costs in full */
-  if (!(v->memo->replayed > v->memo->recorded) || v->memo->outlined < n)
-    fail_msg("%s: the memo replayed %lld columns, recorded %lld, %lld steps on an outline", what,
-             (long long)v->memo->replayed, (long long)v->memo->recorded, (long long)v->memo->outlined);
+  if (!(v->memo->replayed > v->memo->recorded) || v->memo->outlined < n || v->memo->chosen_replayed < n / 2)
+    fail_msg("%s: the memo replayed %lld columns, recorded %lld, %lld steps on an outline, %lld chosen candidates "
+             "replayed",
+             what, (long long)v->memo->replayed, (long long)v->memo->recorded, (long long)v->memo->outlined,
+             (long long)v->memo->chosen_replayed);
   assert_true(a.cs_runs >= 3);
 
   /* from scratch at the s the search kept, no search, no memo */
@@ -96,10 +101,10 @@ static void run_pair(hev_context *ctx, const char *preset, const char *cycle_nam
     fail_msg("%s: fuel %.17g / %.17g g, SoC %.17g / %.17g", what, a.fuel_g, b.fuel_g, a.soc_end, b.soc_end);
   assert_int_equal(a.trace_deficit_steps, b.trace_deficit_steps);
   printf("%-27s %-6s x%d %s ice_start %d: %d runs, %lld columns replayed, %lld recorded, %lld steps on an outline, "
-         "%.2f MiB, %d deficit steps\n",
+         "%lld chosen replayed, %.2f MiB, %d deficit steps\n",
          preset, cycle_name, (int)repeat, lanes1 ? "scalar" : "lanes ", (int)ice_start, (int)a.cs_runs,
          (long long)v->memo->replayed, (long long)v->memo->recorded, (long long)v->memo->outlined,
-         (double)v->memo->used / 1048576.0, (int)a.trace_deficit_steps);
+         (long long)v->memo->chosen_replayed, (double)v->memo->used / 1048576.0, (int)a.trace_deficit_steps);
   hev_vehicle_destroy(w);
   hev_vehicle_destroy(v);
   hev_spec_destroy(s);
@@ -228,14 +233,15 @@ static void search_with_and_without(void **state) {
 
 /* The outline of a step's columns has every field the search reads of a
  * column as the full layout has it, and a column laid out alone in full
- * (the chosen one) gives every candidate the bits of the full layout's. */
+ * (the chosen one) gives every candidate the bits of the full layout's; so
+ * does each candidate's record replayed at another state. */
 static void outline_matches_the_full_layout(void **state) {
   (void)state;
   static const double speeds_kmh[] = {0.0, 3.0, 12.0, 35.0, 70.0, 120.0, 165.0};
   static const double powers_kW[] = {-60.0, -8.0, -0.5, 0.0, 2.0, 12.0, 35.0, 80.0};
   hev_context *ctx;
   assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
-  long compared = 0;
+  long compared = 0, replayed = 0;
   for (size_t i = 0; i < sizeof presets / sizeof *presets; i++) {
     hev_spec *s;
     hev_vehicle *v;
@@ -245,6 +251,8 @@ static void outline_matches_the_full_layout(void **state) {
     int32_t max_cols = hev__hybrid_max_columns(pt), max_lev = hev__hybrid_max_levels(pt);
     hev__column *full = calloc((size_t)max_cols, sizeof *full);
     hev__op *ops = calloc((size_t)max_lev * (size_t)max_cols, sizeof *ops), op;
+    hev__op_record *recs = calloc((size_t)max_lev * (size_t)max_cols, sizeof *recs);
+    assert_non_null(recs);
     hev__hybrid_step hs_full;
     assert_non_null(full);
     assert_non_null(ops);
@@ -290,20 +298,38 @@ static void outline_matches_the_full_layout(void **state) {
           assert_int_equal(v->cols[c].outline, 0);
           assert_int_equal(v->cols[c].dead, full[c].dead);
           for (int32_t l = 0; l < v->cols[c].n_levels; l++) {
-            hev__hybrid_eval(pt, v->hstep, &v->cols[c], l, &op);
+            hev__hybrid_eval_kept(pt, v->hstep, &v->cols[c], l, &op, &recs[at]);
             if (memcmp(&op, &ops[at++], sizeof op) != 0)
               fail_msg("%s, %.0f km/h, %.1f kW: column %d (kind %d) level %d differs alone", presets[i], speeds_kmh[a],
                        powers_kW[b], (int)c, (int)full[c].kind, (int)l);
             compared++;
           }
         }
+        /* each candidate's record replayed at another battery state and
+         * cold-start factor, on an outline: the bits of a fresh evaluation */
+        double soc2 = 0.35, factor2 = 1.0;
+        hev__hybrid_columns(pt, &d, soc2, 1.0, factor2, v->hstep, v->cols);
+        at = 0;
+        for (int32_t c = 0; c < n; c++)
+          for (int32_t l = 0; l < v->cols[c].n_levels; l++) hev__hybrid_eval(pt, v->hstep, &v->cols[c], l, &ops[at++]);
+        hev__hybrid_columns_at(pt, &d, soc2, 1.0, factor2, v->hstep, v->cols, HEV__LAYOUT_OUTLINE);
+        at = 0;
+        for (int32_t c = 0; c < n; c++)
+          for (int32_t l = 0; l < v->cols[c].n_levels; l++) {
+            hev__hybrid_eval_replay(pt, v->hstep, &v->cols[c], &recs[at], &op);
+            if (memcmp(&op, &ops[at++], sizeof op) != 0)
+              fail_msg("%s, %.0f km/h, %.1f kW: column %d (kind %d) level %d differs replayed", presets[i],
+                       speeds_kmh[a], powers_kW[b], (int)c, (int)full[c].kind, (int)l);
+            replayed++;
+          }
       }
+    free(recs);
     free(ops);
     free(full);
     hev_vehicle_destroy(v);
     hev_spec_destroy(s);
   }
-  assert_true(compared > 10000);
+  assert_true(compared > 10000 && replayed == compared);
   hev_context_destroy(ctx);
 }
 
