@@ -52,6 +52,7 @@ typedef struct worker {
   hev__err err;
   struct hev_spec *spec;
   struct hev_vehicle *v;
+  hev__vehicle_parts *parts; /* the last rows' ICEs and machines, taken again by a row with the same ones */
   int built;
 } worker;
 
@@ -276,13 +277,17 @@ static int worker_init(engine *e, worker *w) {
   w->a = e->a;
   w->spec = hev__spec_new(&w->a);
   w->v = hev__calloc(&w->a, 1, sizeof *w->v);
-  if (!w->spec || !w->v) return hev__fail(e->err, HEV_ERR_NOMEM, "out of memory for the threads' vehicles");
+  w->parts = hev__calloc(&w->a, 1, sizeof *w->parts);
+  if (!w->spec || !w->v || !w->parts)
+    return hev__fail(e->err, HEV_ERR_NOMEM, "out of memory for the threads' vehicles");
   return HEV_OK;
 }
 
 static void worker_free(worker *w) {
   if (w->built) hev__vehicle_release(w->v); /* and its memo */
   else if (w->v) hev__memo_destroy(&w->a, w->v->memo);
+  if (w->parts) hev__vehicle_free_parts(&w->a, w->parts);
+  hev__free(&w->a, w->parts);
   hev__free(&w->a, w->v);
   hev__spec_free(w->spec);
   memset(w, 0, sizeof *w);
@@ -295,11 +300,17 @@ static int worker_rebuild(worker *w) {
    * every search clears it, and its pages stay mapped */
   struct hev__memo *memo = w->v->memo;
   w->v->memo = NULL;
-  if (w->built) hev__vehicle_release(w->v);
+  /* so do the ICEs' and the machines' tables (the last rows' few): a row
+   * with the same parameters takes them (the same bits: a build is a
+   * function of them) */
+  if (w->built) {
+    hev__vehicle_keep_parts(w->v, w->parts);
+    hev__vehicle_release(w->v);
+  }
   w->built = 0;
   memset(w->v, 0, sizeof *w->v);
   w->v->alloc = w->a;
-  int st = hev__vehicle_build(w->v, w->spec, &w->err);
+  int st = hev__vehicle_build_from(w->v, w->spec, w->parts, &w->err);
   if (st) { /* the build released what it had made */
     memset(w->v, 0, sizeof *w->v);
     w->v->alloc = w->a;

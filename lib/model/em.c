@@ -371,6 +371,8 @@ int hev__em_build(hev__em *em, const hev__em_params *p, const hev__alloc *a, hev
 
   em->rated_power_W = p->rated_power_W;
   em->max_torque_Nm = p->max_torque_Nm;
+  em->max_speed_rpm = p->max_speed_rpm;
+  em->scaled_to = p->map_efficiency ? 0.0 : p->peak_efficiency;
   em->base_speed_radps = p->rated_power_W / p->max_torque_Nm;
   em->max_speed_radps = p->max_speed_rpm * RPM;
   em->reduction = p->reduction;
@@ -411,6 +413,18 @@ int hev__em_build(hev__em *em, const hev__em_params *p, const hev__alloc *a, hev
         em->peak_torque_Nm = node_T(em, j);
       }
   return HEV_OK;
+}
+
+static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+int hev__em_built_from(const hev__em *em, const hev__em_params *p) {
+  /* every parameter hev__em_build reads but the messages' key_prefix */
+  return em->efficiency && !em->user_map && !p->map_efficiency && !p->map_speed_rpm && !p->map_torque_Nm &&
+         same_bits(em->rated_power_W, p->rated_power_W) && same_bits(em->max_torque_Nm, p->max_torque_Nm) &&
+         same_bits(em->max_speed_rpm, p->max_speed_rpm) && same_bits(em->reduction, p->reduction) &&
+         same_bits(em->coupling_efficiency, p->coupling_efficiency) &&
+         same_bits(em->max_motor_power_W, p->max_motor_power_W) &&
+         same_bits(em->max_generator_power_W, p->max_generator_power_W) && same_bits(em->scaled_to, p->peak_efficiency);
 }
 
 void hev__em_free(hev__em *em, const hev__alloc *a) {

@@ -60,6 +60,8 @@ typedef struct hev__em {
   int32_t mirrored;        /* 1 if the map is even in torque (default, or torque >= 0 user map) */
   double peak_speed_radps; /* grid node of peak_efficiency (inside the full-load envelope) */
   double peak_torque_Nm;
+  double scaled_to;        /* the default map's: the peak efficiency parameter (0 for a user map) */
+  double max_speed_rpm;    /* the parameter */
 } hev__em;
 
 /* Validate and build. HEV_OK, HEV_ERR_NOMEM, HEV_ERR_RANGE or
@@ -71,6 +73,10 @@ typedef struct hev__em {
 int hev__em_check(const hev__em_params *p, hev__err *err);
 int hev__em_build(hev__em *em, const hev__em_params *p, const hev__alloc *a, hev__err *err);
 void hev__em_free(hev__em *em, const hev__alloc *a);
+/* 1 if em (built, or zeroed) was built from parameters p with the default
+ * map: a build is a function of its parameters, so em is what
+ * hev__em_build would make of p (a fleet's rows often share a machine). */
+int hev__em_built_from(const hev__em *em, const hev__em_params *p);
 
 /* Default peak efficiency for a rated power (the documented public rule). */
 double hev__em_default_peak_efficiency(double rated_power_W);

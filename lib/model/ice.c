@@ -529,6 +529,10 @@ int hev__ice_build(hev__ice *ice, const hev__ice_params *p, const hev__alloc *a,
   ice->max_speed_radps = p->max_speed_rpm * RPM;
   ice->rated_power_W = p->rated_power_W;
   ice->lhv_J_per_g = p->lhv_J_per_g;
+  ice->rated_speed_rpm = p->rated_speed_rpm;
+  ice->idle_speed_rpm = p->idle_speed_rpm;
+  ice->max_speed_rpm = p->max_speed_rpm;
+  ice->scaled_to = p->peak_efficiency;
 
   /* Speed axis (section 5): uniform from idle, with the rated speed on a
    * node, to the first node at or above the maximum speed. A rated speed
@@ -594,6 +598,17 @@ int hev__ice_build(hev__ice *ice, const hev__ice_params *p, const hev__alloc *a,
 fail:
   hev__ice_free(ice, a);
   return st;
+}
+
+static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+int hev__ice_built_from(const hev__ice *ice, const hev__ice_params *p) {
+  /* every parameter hev__ice_build reads */
+  return ice->full_load_Nm && !ice->user_map && !ice->user_full_load && !p->map_fuel_g_per_s && !p->map_speed_rpm &&
+         !p->map_torque_Nm && !p->full_load_speed_rpm && !p->full_load_torque_Nm && ice->family == p->family &&
+         same_bits(ice->rated_power_W, p->rated_power_W) && same_bits(ice->rated_speed_rpm, p->rated_speed_rpm) &&
+         same_bits(ice->idle_speed_rpm, p->idle_speed_rpm) && same_bits(ice->max_speed_rpm, p->max_speed_rpm) &&
+         same_bits(ice->scaled_to, p->peak_efficiency) && same_bits(ice->lhv_J_per_g, p->lhv_J_per_g);
 }
 
 void hev__ice_free(hev__ice *ice, const hev__alloc *a) {

@@ -60,6 +60,8 @@ typedef struct hev__ice {
   double inv_dspeed, inv_dtorque;  /* 1 / dspeed_radps, 1 / dtorque_Nm */
   double peak_speed_radps;         /* grid node of peak_efficiency */
   double peak_torque_Nm;
+  /* the parameters in their units, for hev__ice_build_from */
+  double rated_speed_rpm, idle_speed_rpm, max_speed_rpm, scaled_to;
 } hev__ice;
 
 /* Build the engine from its parameters. Returns HEV_OK, HEV_ERR_NOMEM, or
@@ -70,6 +72,9 @@ typedef struct hev__ice {
  * zeroed and nothing stays allocated. */
 int hev__ice_build(hev__ice *ice, const hev__ice_params *p, const hev__alloc *a, hev__err *err);
 void hev__ice_free(hev__ice *ice, const hev__alloc *a);
+/* 1 if ice (built, or zeroed) was built from parameters p with the default
+ * map and full-load curve: then it is what hev__ice_build would make of p. */
+int hev__ice_built_from(const hev__ice *ice, const hev__ice_params *p);
 
 /* Maximum brake torque at speed w (rad/s); speeds outside
  * [idle, max] are clamped to the curve's ends. */

@@ -11,9 +11,76 @@
 
 #define RPM (3.14159265358979323846 / 30.0) /* rad/s per rpm */
 
-static int build_hybrid(struct hev_vehicle *v, const struct hev_spec *s, hev__err *err);
+static int build_hybrid(struct hev_vehicle *v, const struct hev_spec *s, hev__vehicle_parts *parts, hev__err *err);
 
 int hev__vehicle_build(struct hev_vehicle *v, const struct hev_spec *s, hev__err *err) {
+  return hev__vehicle_build_from(v, s, NULL, err);
+}
+
+/* Item i of a list of n items of `size` bytes moved to *out, the rest
+ * closed up (oldest first stays oldest first). */
+static void list_take(void *items, int32_t *n, size_t size, int32_t i, void *out) {
+  char *at = (char *)items + (size_t)i * size;
+  memcpy(out, at, size);
+  memmove(at, at + size, (size_t)(*n - i - 1) * size);
+  (*n)--;
+}
+
+void hev__vehicle_keep_parts(struct hev_vehicle *v, hev__vehicle_parts *parts) {
+  const hev__alloc *a = &v->alloc;
+  if (v->pt.ice.full_load_Nm) {
+    if (parts->n_ice == HEV__PARTS_ICE) { /* the oldest out */
+      hev__ice old;
+      list_take(parts->ice, &parts->n_ice, sizeof old, 0, &old);
+      hev__ice_free(&old, a);
+    }
+    parts->ice[parts->n_ice++] = v->pt.ice;
+  }
+  memset(&v->pt.ice, 0, sizeof v->pt.ice);
+  for (int32_t p = 0; p < HEV_EM_COUNT; p++) {
+    if (!v->pt.has_em[p]) continue;
+    if (v->pt.em[p].efficiency) {
+      if (parts->n_em == HEV__PARTS_EM) {
+        hev__em old;
+        list_take(parts->em, &parts->n_em, sizeof old, 0, &old);
+        hev__em_free(&old, a);
+      }
+      parts->em[parts->n_em++] = v->pt.em[p];
+    }
+    memset(&v->pt.em[p], 0, sizeof v->pt.em[p]);
+  }
+}
+
+void hev__vehicle_free_parts(const hev__alloc *a, hev__vehicle_parts *parts) {
+  for (int32_t i = 0; i < parts->n_ice; i++) hev__ice_free(&parts->ice[i], a);
+  for (int32_t i = 0; i < parts->n_em; i++) hev__em_free(&parts->em[i], a);
+  parts->n_ice = parts->n_em = 0;
+}
+
+/* The ICE, or machine, of parameters p: taken out of the parts if one was
+ * built from them (the same bits), else built. */
+static int take_ice(hev__ice *ice, const hev__ice_params *p, hev__vehicle_parts *parts, const hev__alloc *a,
+                    hev__err *err) {
+  for (int32_t i = 0; parts && i < parts->n_ice; i++) {
+    if (!hev__ice_built_from(&parts->ice[i], p)) continue;
+    list_take(parts->ice, &parts->n_ice, sizeof *ice, i, ice);
+    return HEV_OK;
+  }
+  return hev__ice_build(ice, p, a, err);
+}
+
+static int take_em(hev__em *em, const hev__em_params *p, hev__vehicle_parts *parts, const hev__alloc *a,
+                   hev__err *err) {
+  for (int32_t i = 0; parts && i < parts->n_em; i++) {
+    if (!hev__em_built_from(&parts->em[i], p)) continue;
+    list_take(parts->em, &parts->n_em, sizeof *em, i, em);
+    return HEV_OK;
+  }
+  return hev__em_build(em, p, a, err);
+}
+
+int hev__vehicle_build_from(struct hev_vehicle *v, const struct hev_spec *s, hev__vehicle_parts *parts,
+                            hev__err *err) {
   int st = hev__spec_validate(s, err);
   if (st) return st;
   v->fuel = hev__fuel_find(hev__spec_str(s, HEV__K_FUEL));
@@ -63,9 +130,9 @@ int hev__vehicle_build(struct hev_vehicle *v, const struct hev_spec *s, hev__err
 
   hev__ice_params ip;
   hev__spec_ice_params(s, v->fuel->lhv_J_per_g, &ip);
-  if ((st = hev__ice_build(&pt->ice, &ip, &v->alloc, err))) return st;
+  if ((st = take_ice(&pt->ice, &ip, parts, &v->alloc, err))) return st;
   if (strcmp(hev__spec_str(s, HEV__K_ARCHITECTURE), "conventional") != 0) {
-    if ((st = build_hybrid(v, s, err))) {
+    if ((st = build_hybrid(v, s, parts, err))) {
       hev__vehicle_release(v);
       return st;
     }
@@ -107,7 +174,7 @@ void hev__vehicle_release(struct hev_vehicle *v) {
 
 /* The hybrid parts: machines, battery, bus, planetary set, controller
  * parameters and the candidate workspace. */
-static int build_hybrid(struct hev_vehicle *v, const struct hev_spec *s, hev__err *err) {
+static int build_hybrid(struct hev_vehicle *v, const struct hev_spec *s, hev__vehicle_parts *parts, hev__err *err) {
   hev__powertrain *pt = &v->pt;
   int st;
   pt->hybrid = 1;
@@ -117,7 +184,7 @@ static int build_hybrid(struct hev_vehicle *v, const struct hev_spec *s, hev__er
     if (!hev__spec_has_em(s, p)) continue;
     hev__em_params ep;
     hev__spec_em_params(s, p, &ep);
-    if ((st = hev__em_build(&pt->em[p], &ep, &v->alloc, err))) return st;
+    if ((st = take_em(&pt->em[p], &ep, parts, &v->alloc, err))) return st;
     pt->has_em[p] = 1;
   }
   hev__battery_params bp;

@@ -82,6 +82,25 @@ struct hev_vehicle {
 /* Build from a validated spec; on failure err names the key. */
 int hev__vehicle_build(struct hev_vehicle *v, const struct hev_spec *spec, hev__err *err);
 void hev__vehicle_release(struct hev_vehicle *v);
+/* The parts a vehicle's rebuild can take again instead of building them:
+ * the ICE's and the machines' tables, functions of their parameters (a
+ * fleet's rows often differ in the road load and the mass only). */
+#define HEV__PARTS_ICE 8 /* the last vehicles' engines kept (a mixed fleet: one per preset) */
+#define HEV__PARTS_EM 16 /* and machines */
+typedef struct hev__vehicle_parts {
+  int32_t n_ice, n_em; /* oldest first */
+  hev__ice ice[HEV__PARTS_ICE];
+  hev__em em[HEV__PARTS_EM];
+} hev__vehicle_parts;
+/* Move v's parts into *parts (v keeps none, so release it as usual),
+ * freeing the oldest parts kept when there is no room. */
+void hev__vehicle_keep_parts(struct hev_vehicle *v, hev__vehicle_parts *parts);
+/* hev__vehicle_build taking from *parts (NULL: none) what was built from
+ * the same parameters; the rest stays in *parts. */
+int hev__vehicle_build_from(struct hev_vehicle *v, const struct hev_spec *spec, hev__vehicle_parts *parts,
+                            hev__err *err);
+/* Free what *parts holds. */
+void hev__vehicle_free_parts(const hev__alloc *a, hev__vehicle_parts *parts);
 void hev__vehicle_reset(struct hev_vehicle *v, double time0_s);
 /* One step with checked inputs. */
 int hev__vehicle_step(struct hev_vehicle *v, double dt_s, double speed_mps, double accel_mps2,
