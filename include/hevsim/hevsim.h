@@ -60,9 +60,10 @@
  * memo of the charge-sustaining search (control.cs_memo_MiB of address space,
  * 64 MiB by default, of which the presets use 2 to 52 MiB on US06 and WLTC;
  * docs/performance.md),
- * the first time a hybrid runs with charge_sustaining (and again for a
- * longer cycle). If that allocation fails, the search runs without the
- * memo and gives the same results. An allocator that commits what it
+ * the first time a hybrid runs with charge_sustaining or a test procedure
+ * (hev_procedure_run(), whose runs share it; again for a longer cycle).
+ * If that allocation fails, the runs go without the memo and give the
+ * same results. An allocator that commits what it
  * returns pays for the whole of it; control.cs_memo_MiB = 0 makes none.
  */
 #ifndef HEVSIM_H

@@ -3,6 +3,7 @@
 
 #include "control/memo.h"
 
+#include <assert.h>
 #include <math.h>
 
 /* Lower cost; at equal cost the lower ICE speed, then the higher gear. */
@@ -65,11 +66,59 @@ static void offer(pick *p, int32_t col, int32_t level, double cost, double ice_s
  * outline (the columns without their machines: hev__hybrid_columns_at)
  * every column must have its record, else 0 (the caller lays the columns
  * out in full and searches again). Returns 1. */
+/* hev__control_admits with the column's ICE state, as the passes [0] and
+ * [1] take it: within the ICE's power limits when it runs, and a battery
+ * direction the supervisor allows (0 passes, NaN never). */
+static int admits(const hev__pick_rule *rule, double ice_power_W, double battery_power_W) {
+  if (!rule->admitted_class) return 0;
+  if (rule->ice_on && !(ice_power_W >= rule->power_min_W && ice_power_W <= rule->power_max_W)) return 0;
+  double bp = battery_power_W;
+  return bp > 0.0 ? rule->allow_discharge : bp < 0.0 ? rule->allow_charge : bp == 0.0;
+}
+
+static hev__pick_rule rule_of(const hev__column *col, const hev__sup_decision *sup, const hev__ice_decision *ice,
+                              double s_per_lhv) {
+  int admitted_class = col->ice_on ? ice->allow_ice_on : ice->allow_ice_off;
+  hev__pick_rule rule = {s_per_lhv,           admitted_class != 0,     col->ice_on, sup->allow_discharge != 0,
+                         sup->allow_charge != 0, ice->power_min_W, ice->power_max_W};
+  return rule;
+}
+
+/* In a replay, the candidate an earlier run chose at this step, if it is in
+ * the first pass now: its cost bounds the choice, since the first pass
+ * then has a candidate and the choice is its least (docs/model/hybrid.md,
+ * "The search's memo"). 0 if it is not. */
+static int seed_bound(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols,
+                      const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
+                      const hev__memo_step *ms, hev__replay_bound *bound) {
+  if (!(s_per_lhv >= 0.0) || !ms->chosen) return 0;
+  const hev__column *col = &cols[ms->chosen_col];
+  const hev__cand_record *rec = &ms->cols[ms->chosen_col];
+  if (rec->n_levels != col->n_levels || rec->dead || ms->chosen_level >= rec->n_levels ||
+      !(col->fuel_factor > 0.0 && col->fuel_factor < INFINITY))
+    return 0;
+  hev__pick_rule rule = rule_of(col, sup, ice, s_per_lhv);
+  hev__cand x;
+  hev__hybrid_replay_level(pt, hs, col, rec, ms->chosen_level, &x);
+  double cost = x.fuel_g_per_s + s_per_lhv * x.battery_chem_W; /* eqs. 9-10 */
+  if (!x.feasible || !x.preferred || !isfinite(cost) || !admits(&rule, x.ice_power_W, x.battery_power_W)) return 0;
+  bound->s_per_lhv = s_per_lhv;
+  bound->cost = cost;
+  return 1;
+}
+
 static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols, int32_t n_cols,
                  const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
-                 const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms, int outline, int want, pick p[3],
-                 hev__search_stats *st) {
+                 const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms, int outline, int want,
+                 int bounded, const hev__replay_bound *seed, pick p[3], hev__search_stats *st) {
+  /* bounded: the replays are bounded by the seed's cost, then by the first
+   * pass's best so far (once it has one, the choice is its least) */
+  hev__replay_bound b = {s_per_lhv, INFINITY};
+  const hev__replay_bound *bound = NULL;
+  if (seed) b = *seed, bound = &b;
+  bounded = bounded && s_per_lhv >= 0.0;
   for (int32_t c = 0; c < n_cols; c++) {
+    if (bounded && p[0].col >= 0 && !(p[0].cost >= b.cost)) b.cost = p[0].cost, bound = &b;
     const hev__column *col = &cols[c];
     int admitted_class = col->ice_on ? ice->allow_ice_on : ice->allow_ice_off;
     if ((admitted_class != 0) != want) continue;
@@ -84,7 +133,7 @@ static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const he
       continue;
     }
     if (replay) {
-      hev__hybrid_replay_column(pt, hs, col, rec, ws);
+      hev__hybrid_replay_column(pt, hs, col, rec, bound, ws);
       st->replayed++;
     } else {
       hev__hybrid_eval_column(pt, hs, col, ws);
@@ -96,13 +145,7 @@ static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const he
     double cost_best[3] = {INFINITY, INFINITY, INFINITY};
     /* hev__control_admits with the column's ICE state: the ICE's power
      * limits when it runs, the battery's direction (0 passes, NaN never) */
-    hev__pick_rule rule = {s_per_lhv,
-                           admitted_class != 0,
-                           col->ice_on,
-                           sup->allow_discharge != 0,
-                           sup->allow_charge != 0,
-                           ice->power_min_W,
-                           ice->power_max_W};
+    hev__pick_rule rule = rule_of(col, sup, ice, s_per_lhv);
     /* a series column with several traction parts has one gear per part;
      * any other column one gear: the first of least cost wins a tie */
     int gear_varies = col->kind == HEV__COL_SERIES && col->n_tractions > 1;
@@ -129,10 +172,7 @@ static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const he
       if (!isfinite(cost)) continue; /* a broken candidate is never chosen */
       int32_t g = ws->gear[l];
       TAKE(2)
-      if (!rule.admitted_class) continue;
-      double P = ws->ice_power_W[l], bp = ws->battery_power_W[l];
-      if (rule.ice_on && !(P >= rule.power_min_W && P <= rule.power_max_W)) continue;
-      if (bp > 0.0 ? !rule.allow_discharge : bp < 0.0 ? !rule.allow_charge : bp != 0.0) continue;
+      if (!admits(&rule, ws->ice_power_W[l], ws->battery_power_W[l])) continue;
       TAKE(1)
       if (ws->preferred[l]) TAKE(0)
     }
@@ -145,7 +185,7 @@ static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const he
 
 int hev__optimise_choose(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols,
                          int32_t n_cols, const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
-                         const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms, int outline,
+                         const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms, int outline, int bounded,
                          hev__choice *choice, hev__search_stats *stats) {
   /* The passes of hev__optimise: [0] admitted and within the torque
    * reserve, [1] admitted and feasible, [2] feasible. */
@@ -156,11 +196,18 @@ int hev__optimise_choose(const hev__powertrain *pt, const hev__hybrid_step *hs, 
    * is feasible, for the third pass. No choice changes: its candidates
    * could only win that pass, and ICE-on and ICE-off candidates never tie
    * (their ICE speeds differ). */
-  if (!sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, outline, 1, p, &st)) return -1;
-  if (p[0].col < 0 && p[1].col < 0 && !sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, outline, 0, p, &st))
+  hev__replay_bound seed;
+  bounded = bounded && outline && ms;
+  int seeded = bounded && seed_bound(pt, hs, cols, sup, ice, s_per_lhv, ms, &seed);
+  if (!sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, outline, 1, bounded, seeded ? &seed : NULL, p,
+             &st))
+    return -1;
+  assert(!seeded || p[0].col >= 0); /* the seed itself is never left out */
+  if (p[0].col < 0 && p[1].col < 0 &&
+      !sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, outline, 0, 0, NULL, p, &st))
     return -1;
   if (stats) *stats = st;
-  if (memo) memo->replayed += st.replayed; /* a search that gave up (-1) is not counted */
+  if (memo) memo->replayed += st.replayed, memo->seeded += seeded; /* a search that gave up (-1) is not counted */
   for (int k = 0; k < 3; k++) {
     if (p[k].col < 0) continue;
     choice->col = p[k].col;
@@ -176,7 +223,7 @@ int hev__optimise_columns(const hev__powertrain *pt, const hev__hybrid_step *hs,
                           double s_per_lhv, const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms,
                           hev__op *best, hev__search_stats *stats) {
   hev__choice ch;
-  int found = hev__optimise_choose(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, 0, &ch, stats);
+  int found = hev__optimise_choose(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, 0, 0, &ch, stats);
   if (found <= 0) return 0;
   hev__hybrid_eval(pt, hs, &cols[ch.col], ch.level, best); /* the chosen one in full */
   best->admitted = ch.admitted;

@@ -164,11 +164,17 @@ int LANE_ENTRY(hev__hybrid_eval_column)(const hev__powertrain *pt, const hev__hy
 
 /* hev__hybrid_replay_column in lanes: the record's blocks of four (it
  * holds whole blocks: the lanes past the column's end are never read), the
- * battery as in planned_v (a block with no lane feasible before it is out). */
+ * battery as in planned_v. A block with no lane feasible before the
+ * battery (or within the bound) gets its flags only: the optimiser's pick
+ * and the scalar loop read nothing else of an infeasible candidate. */
 int LANE_ENTRY(hev__hybrid_replay_column)(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
-                                          const hev__cand_record *rec, const hev__cand_soa *out) {
+                                          const hev__cand_record *rec, const hev__replay_bound *bound,
+                                          const hev__cand_soa *out) {
   int32_t n = rec->n_levels;
   hev__vd factor = hev__splat(c->fuel_factor);
+  /* hev__replay_beyond in lanes */
+  hev__vd s = hev__splat(bound ? bound->s_per_lhv : 0.0), cost = hev__splat(bound ? bound->cost : 0.0);
+  hev__vd cost_abs = hev__abs(cost);
   for (int32_t l = 0; l < n; l += LANES) {
     const hev__cand_block *blk = &rec->blocks[l / LANES];
     /* the records are read in the order the first run wrote them: ahead
@@ -177,13 +183,22 @@ int LANE_ENTRY(hev__hybrid_replay_column)(const hev__powertrain *pt, const hev__
     __builtin_prefetch((const char *)blk + 1088);
     hk_cand_v r;
     hev__vm mech_f = hev__mask_bit(blk->mech, 1), mech_p = hev__mask_bit(blk->mech, 2);
-    r.feasible = mech_f;
-    r.preferred = mech_p;
-    r.battery_power_W = hev__load(blk->battery_power_W);
-    r.battery_chem_W = hev__splat(0.0);
-    if (hev__any(mech_f)) battery_v(pt, hs, &r);
     r.fuel_map_g_per_s = hev__load(blk->fuel_map_g_per_s);
     r.fuel_g_per_s = factor * r.fuel_map_g_per_s;
+    r.battery_power_W = hev__load(blk->battery_power_W);
+    r.feasible = mech_f;
+    if (bound) {
+      hev__vd b_p = s * r.battery_power_W, tol = 1e-12 * (hev__abs(r.fuel_g_per_s) + hev__abs(b_p) + cost_abs);
+      r.feasible = hev__andnot(mech_f, hev__gt((r.fuel_g_per_s + b_p) - cost, tol));
+    }
+    if (!hev__any(r.feasible)) { /* the pick reads nothing else of a block with no lane feasible */
+      hev__store_flags(out->feasible + l, hev__false());
+      hev__store_flags(out->preferred + l, hev__false());
+      continue;
+    }
+    r.preferred = mech_p;
+    r.battery_chem_W = hev__splat(0.0);
+    battery_v(pt, hs, &r);
     r.ice_power_W = hev__load(blk->ice_power_W);
     put_v(&r, mech_f, mech_p, l, out);
     __m128i g = _mm_srai_epi32(_mm_loadu_si128((const __m128i *)(const void *)blk->mech), 2);

@@ -556,10 +556,30 @@ void hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *
   }
 }
 
+void hev__hybrid_replay_level(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                              const hev__cand_record *rec, int32_t level, hev__cand *out) {
+  const hev__cand_block *blk = &rec->blocks[level / 4];
+  int32_t q = level % 4, m = blk->mech[q];
+  memset(out, 0, sizeof *out);
+  out->gear = m >> 2;
+  out->fuel_g_per_s = c->fuel_factor * blk->fuel_map_g_per_s[q];
+  out->ice_power_W = blk->ice_power_W[q];
+  out->battery_power_W = blk->battery_power_W[q];
+  if (!(m & 1)) return;
+  hk_cand_1 r; /* as hev__hybrid_replay_column */
+  r.feasible = 1;
+  r.preferred = (m & 2) != 0;
+  r.battery_power_W = out->battery_power_W;
+  battery_1(pt, hs, &r, NULL);
+  out->battery_chem_W = r.battery_chem_W;
+  out->feasible = r.feasible != 0;
+  out->preferred = r.preferred != 0;
+}
+
 void hev__hybrid_replay_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
-                               const hev__cand_record *rec, const hev__cand_soa *out) {
+                               const hev__cand_record *rec, const hev__replay_bound *bound, const hev__cand_soa *out) {
 #if HEVSIM_HAVE_AVX2
-  if (pt->lanes == 4 && hev__hybrid_replay_column_avx2(pt, hs, c, rec, out)) return;
+  if (pt->lanes == 4 && hev__hybrid_replay_column_avx2(pt, hs, c, rec, bound, out)) return;
 #endif
   for (int32_t l = 0; l < rec->n_levels; l++) { /* the battery as in hev__hybrid_eval_column */
     const hev__cand_block *blk = &rec->blocks[l / 4];
@@ -571,8 +591,9 @@ void hev__hybrid_replay_column(const hev__powertrain *pt, const hev__hybrid_step
     out->fuel_g_per_s[l] = c->fuel_factor * blk->fuel_map_g_per_s[q];
     out->ice_power_W[l] = blk->ice_power_W[q];
     out->battery_power_W[l] = bp;
-    if (!(m & 1)) {
+    if (!(m & 1) || hev__replay_beyond(bound, out->fuel_g_per_s[l], bp)) {
       out->feasible[l] = out->preferred[l] = 0;
+      out->battery_chem_W[l] = 0.0;
       continue;
     }
     hk_cand_1 r;

@@ -78,6 +78,7 @@ HEV__LANE_FN hev__vd hev__sel(hev__vm m, hev__vd a, hev__vd b) { return _mm256_b
     pick_bits_ == 0xF ? (a) : pick_bits_ == 0 ? (b) : hev__sel(pick_m_, (a), (b));                   \
   })
 HEV__LANE_FN hev__vd hev__sqrt(hev__vd x) { return _mm256_sqrt_pd(x); }
+HEV__LANE_FN hev__vd hev__abs(hev__vd x) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), x); } /* fabs */
 /* Cell j = min((int)y, j_max) of a coordinate y (>= 0, < 2^31) and the
  * weight y - j within it, as the scalar code computes them. */
 HEV__LANE_FN hev__vi hev__cell(hev__vd y, int32_t j_max, hev__vd *b) {

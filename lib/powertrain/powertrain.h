@@ -8,6 +8,8 @@
 #ifndef HEV_POWERTRAIN_POWERTRAIN_H
 #define HEV_POWERTRAIN_POWERTRAIN_H
 
+#include <math.h>
+
 #include "control/ecms.h"
 #include "control/supervisor.h"
 #include "model/battery.h"
@@ -261,10 +263,34 @@ int hev__hybrid_eval_column_avx2(const hev__powertrain *pt, const hev__hybrid_st
  * the numbers hev__hybrid_eval_column gives (the same code for the
  * battery, the record's values for the rest). c->fuel_factor must be
  * finite and > 0 (then fuel_factor * 0 = 0 where the fuel is cut). */
+/* A cost the search's choice is known to be at most (a candidate of the
+ * first pass has it): a replay may leave out, as infeasible and without
+ * the battery's answer, a candidate whose cost (eqs. 9-10) is surely above
+ * it. With s_per_lhv >= 0 the cost is at least fuel + s_per_lhv * P_bat,
+ * since the chemical power OCV * I is at least the terminal power U * I
+ * (the ohmic loss R I^2 >= 0); "surely" leaves a relative margin of 1e-12
+ * for the rounding. */
+typedef struct hev__replay_bound {
+  double s_per_lhv; /* >= 0 */
+  double cost;
+} hev__replay_bound;
 void hev__hybrid_replay_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
-                               const hev__cand_record *rec, const hev__cand_soa *out);
+                               const hev__cand_record *rec, const hev__replay_bound *bound, const hev__cand_soa *out);
 int hev__hybrid_replay_column_avx2(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
-                                   const hev__cand_record *rec, const hev__cand_soa *out);
+                                   const hev__cand_record *rec, const hev__replay_bound *bound,
+                                   const hev__cand_soa *out);
+/* Candidate `level` of column c from its record, as
+ * hev__hybrid_replay_column gives it without a bound (its feasible,
+ * preferred, gear, fuel, ICE, battery and chemical powers). */
+void hev__hybrid_replay_level(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                              const hev__cand_record *rec, int32_t level, hev__cand *out);
+/* 1 if the bound leaves out a candidate of fuel rate fuel (the cold-start
+ * factor's) and terminal power p (bound NULL: never). */
+static inline int hev__replay_beyond(const hev__replay_bound *bound, double fuel, double p) {
+  if (!bound) return 0;
+  double b_p = bound->s_per_lhv * p, tol = 1e-12 * (fabs(fuel) + fabs(b_p) + fabs(bound->cost));
+  return (fuel + b_p) - bound->cost > tol; /* NaN: no */
+}
 /* Lay out the columns of demand d with the battery at soc over dt_s (room
  * for hev__hybrid_max_columns(pt)); returns how many. ice_fuel_factor (>= 1,
  * 1 when warm) multiplies the ICE map's fuel rate in every candidate: the

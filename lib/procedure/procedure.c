@@ -9,6 +9,7 @@
 
 #include "cycle/cycle.h"
 #include "procedure/regulation.h"
+#include "sim/run.h"
 #include "sim/vehicle.h"
 
 #define DEFAULT_RCB_EFFICIENCY 0.67
@@ -285,8 +286,21 @@ done:
   return st;
 }
 
+static int procedure_run(hev_vehicle *v, const hev_cycle *cycle, const hev_procedure_options *o,
+                         hev_procedure_result *res);
+
 int hev__procedure_run(hev_vehicle *v, const hev_cycle *cycle, const hev_procedure_options *o,
                        hev_procedure_result *res) {
+  /* Every run of the procedure drives the same cycle with the same vehicle:
+   * the memo serves them all (the same results, docs/procedures.md). */
+  hev__run_memo_hold(v, cycle);
+  int st = procedure_run(v, cycle, o, res);
+  hev__run_memo_release(v);
+  return st;
+}
+
+static int procedure_run(hev_vehicle *v, const hev_cycle *cycle, const hev_procedure_options *o,
+                         hev_procedure_result *res) {
   ctx c = {v, cycle, o->procedure, hev__procedure_drives(o->procedure, cycle),
            o->rcb_efficiency > 0.0 ? o->rcb_efficiency : DEFAULT_RCB_EFFICIENCY,
            o->rcb_soc_step > 0.0 ? o->rcb_soc_step : DEFAULT_RCB_SOC_STEP,

@@ -81,6 +81,9 @@ int hev__run_cycle(struct hev_vehicle *v, const struct hev_cycle *c, const hev__
       size_t at = (size_t)r * (size_t)steps + (size_t)k;
       hev__cycle_step(c, k, &dt, &speed, &accel, &slope);
       v->memo_step = k; /* every drive of the cycle has the same demand at k */
+      /* a step's count of feasible candidates is read in the trace, by the
+       * callback, and in the state the run ends with */
+      v->memo_bounded = !io->trace && !io->sink && !(r == v->repeats - 1 && k == steps - 1);
       if ((st = hev__run_step(v, dt, speed, accel, slope))) {
         hev__err_prefix(&v->err, c->name);
         return st;
@@ -107,6 +110,7 @@ int hev__run_cycle(struct hev_vehicle *v, const struct hev_cycle *c, const hev__
  * used is resident. It stays with the vehicle, so that the next search does
  * not map it again. */
 void hev__run_memo_open(struct hev_vehicle *v, const struct hev_cycle *c) {
+  if (v->memo_held) return; /* a procedure's: open for its runs, not cleared */
   int32_t steps = c->n - 1;
   v->memo_on = 0;
   if (v->memo && (v->memo->cap_steps < steps || v->memo->cap != v->memo_bytes)) {
@@ -121,7 +125,20 @@ void hev__run_memo_open(struct hev_vehicle *v, const struct hev_cycle *c) {
   v->memo_on = 1;
 }
 
-void hev__run_memo_close(struct hev_vehicle *v) { v->memo_on = 0; }
+void hev__run_memo_close(struct hev_vehicle *v) {
+  if (!v->memo_held) v->memo_on = 0;
+}
+
+void hev__run_memo_hold(struct hev_vehicle *v, const struct hev_cycle *c) {
+  v->memo_held = 0;
+  hev__run_memo_open(v, c);
+  v->memo_held = v->memo_on;
+}
+
+void hev__run_memo_release(struct hev_vehicle *v) {
+  v->memo_held = 0;
+  hev__run_memo_close(v);
+}
 
 /* The charge balance of a run at equivalence factor s: g(s) = SoC_end - SoC_start. */
 typedef struct cs_search {

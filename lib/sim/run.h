@@ -47,5 +47,12 @@ int hev__run_charge_sustain(struct hev_vehicle *v, const struct hev_cycle *c, do
  * step (the same results). hev__run_memo_close stops its use. */
 void hev__run_memo_open(struct hev_vehicle *v, const struct hev_cycle *c);
 void hev__run_memo_close(struct hev_vehicle *v);
+/* The memo opened (cleared) for every run of cycle c until
+ * hev__run_memo_release, which hev__run_memo_open and _close then leave
+ * alone: a procedure's runs of one vehicle over one cycle (from other
+ * initial SoCs, ICE temperatures and equivalence factors) replay what the
+ * first one costed. */
+void hev__run_memo_hold(struct hev_vehicle *v, const struct hev_cycle *c);
+void hev__run_memo_release(struct hev_vehicle *v);
 
 #endif /* HEV_SIM_RUN_H */

@@ -76,7 +76,9 @@ struct hev_vehicle {
   struct hev__memo *memo;   /* charge-sustaining runs' memo of their steps (control/memo.h), made by the first */
   size_t memo_bytes;        /* control.cs_memo_MiB: its pool (0: none) */
   int32_t memo_on;          /* a charge-sustaining run uses it */
+  int32_t memo_held;        /* a procedure keeps it on for all its runs of one cycle (lib/procedure) */
   int32_t memo_step;        /* the step of the cycle being run, its key there */
+  int32_t memo_bounded;     /* the step's feasible count is not read: its replay may be bounded (optimiser.h) */
 };
 
 /* Build from a validated spec; on failure err names the key. */

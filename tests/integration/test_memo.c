@@ -10,7 +10,8 @@
  *    processor's lanes and with the scalar code; the memo must have been
  *    used, and most steps searched on an outline (else this proves nothing);
  *  - the whole search (its s, runs, results) is the same without the memo
- *    (an allocator that refuses it);
+ *    (an allocator that refuses it), its replays bounded by an earlier
+ *    run's choice; so are a procedure's results, whose runs share a memo;
  *  - the outline has every field the search reads of a column as the full
  *    layout has it, and a column laid out alone gives its candidates' bits;
  *    a candidate's record (the chosen one's, which a later run replays when
@@ -216,17 +217,61 @@ static void search_with_and_without(void **state) {
         r[m].struct_size = sizeof r[m];
         assert_int_equal(hev_run(v, c, &o, &r[m], NULL, NULL), HEV_OK);
         if (m) assert_null(v->memo);
-        else assert_true(v->memo != NULL && v->memo->replayed > 0);
+        else assert_true(v->memo != NULL && v->memo->replayed > 0 && v->memo->seeded > 0);
         hev_vehicle_destroy(v);
         hev_spec_destroy(s);
         hev_cycle_destroy(c);
       }
-      if (memcmp(&r[0].s_const, &r[1].s_const, sizeof(double)) || r[0].cs_runs != r[1].cs_runs ||
-          r[0].cs_status != r[1].cs_status || memcmp(&r[0].fuel_g, &r[1].fuel_g, sizeof(double)) ||
-          memcmp(&r[0].soc_end, &r[1].soc_end, sizeof(double)))
+      if (memcmp(&r[0], &r[1], sizeof r[0]) != 0) /* every figure (both zeroed first) */
         fail_msg("%s over %s: s %.17g / %.17g, runs %d / %d, fuel %.17g / %.17g", some[i], cycles[k], r[0].s_const,
                  r[1].s_const, (int)r[0].cs_runs, (int)r[1].cs_runs, r[0].fuel_g, r[1].fuel_g);
     }
+  hev_context_destroy(with);
+  hev_context_destroy(without);
+}
+
+/* A procedure's runs (the test, the hot test, the regression's, the
+ * search's) share one memo: the same results as without it. */
+static void procedures_with_and_without(void **state) {
+  (void)state;
+  hev_allocator al = {sizeof al, no_big_alloc, plain_free, NULL};
+  hev_context *with, *without;
+  assert_int_equal(hev_context_create(NULL, &with), HEV_OK);
+  assert_int_equal(hev_context_create(&al, &without), HEV_OK);
+  static const struct {
+    const char *preset;
+    int32_t procedure;
+  } cases[] = {{"parallel-full-suv", HEV_PROCEDURE_WLTP},
+               {"powersplit-full-hatchback", HEV_PROCEDURE_FTP75},
+               {"parallel-phev-suv", HEV_PROCEDURE_PHEV_WLTP}};
+  for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
+    hev_procedure_result r[2];
+    for (int m = 0; m < 2; m++) {
+      hev_context *ctx = m ? without : with;
+      hev_spec *s;
+      hev_vehicle *v;
+      assert_int_equal(hev_spec_from_preset(ctx, cases[i].preset, &s), HEV_OK);
+      assert_int_equal(hev_vehicle_create(ctx, s, &v), HEV_OK);
+      hev_procedure_options po = HEV_PROCEDURE_OPTIONS_INIT;
+      po.procedure = cases[i].procedure;
+      memset(&r[m], 0, sizeof r[m]);
+      r[m].struct_size = sizeof r[m];
+      assert_int_equal(hev_procedure_run(v, &po, &r[m]), HEV_OK);
+      if (m) {
+        assert_null(v->memo);
+      } else {
+        assert_non_null(v->memo);
+        assert_int_equal(v->memo_on + v->memo_held, 0); /* released with the procedure */
+        if (!(v->memo->replayed > 3 * v->memo->recorded && v->memo->seeded > 0))
+          fail_msg("%s: %lld columns replayed, %lld recorded, %lld steps seeded", cases[i].preset,
+                   (long long)v->memo->replayed, (long long)v->memo->recorded, (long long)v->memo->seeded);
+      }
+      hev_vehicle_destroy(v);
+      hev_spec_destroy(s);
+    }
+    if (memcmp(&r[0], &r[1], sizeof r[0]) != 0)
+      fail_msg("%s: CO2 %.17g / %.17g g/km", cases[i].preset, r[0].co2_g_per_km, r[1].co2_g_per_km);
+  }
   hev_context_destroy(with);
   hev_context_destroy(without);
 }
@@ -433,6 +478,7 @@ int main(void) {
       cmocka_unit_test(outline_matches_the_full_layout),
       cmocka_unit_test(replay_changes_nothing),
       cmocka_unit_test(search_with_and_without),
+      cmocka_unit_test(procedures_with_and_without),
       cmocka_unit_test(final_run_left_out),
       cmocka_unit_test(memo_size_key),
   };
