@@ -203,6 +203,7 @@ int hev__optimise_choose(const hev__powertrain *pt, const hev__hybrid_step *hs, 
              &st))
     return -1;
   assert(!seeded || p[0].col >= 0); /* the seed itself is never left out */
+  if (seeded && p[0].col < 0) return -1; /* cannot be; if it were, the step is searched in full */
   if (p[0].col < 0 && p[1].col < 0 &&
       !sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, outline, 0, 0, NULL, p, &st))
     return -1;

@@ -28,26 +28,27 @@ static void list_take(void *items, int32_t *n, size_t size, int32_t i, void *out
 
 void hev__vehicle_keep_parts(struct hev_vehicle *v, hev__vehicle_parts *parts) {
   const hev__alloc *a = &v->alloc;
-  if (v->pt.ice.full_load_Nm) {
+  /* a part of a user map or curve is never taken again: not kept */
+  if (v->pt.ice.full_load_Nm && !v->pt.ice.user_map && !v->pt.ice.user_full_load) {
     if (parts->n_ice == HEV__PARTS_ICE) { /* the oldest out */
       hev__ice old;
       list_take(parts->ice, &parts->n_ice, sizeof old, 0, &old);
       hev__ice_free(&old, a);
     }
     parts->ice[parts->n_ice++] = v->pt.ice;
+    memset(&v->pt.ice, 0, sizeof v->pt.ice); /* moved; what is not stays for the release to free */
   }
-  memset(&v->pt.ice, 0, sizeof v->pt.ice);
   for (int32_t p = 0; p < HEV_EM_COUNT; p++) {
     if (!v->pt.has_em[p]) continue;
-    if (v->pt.em[p].efficiency) {
+    if (v->pt.em[p].efficiency && !v->pt.em[p].user_map) {
       if (parts->n_em == HEV__PARTS_EM) {
         hev__em old;
         list_take(parts->em, &parts->n_em, sizeof old, 0, &old);
         hev__em_free(&old, a);
       }
       parts->em[parts->n_em++] = v->pt.em[p];
+      memset(&v->pt.em[p], 0, sizeof v->pt.em[p]);
     }
-    memset(&v->pt.em[p], 0, sizeof v->pt.em[p]);
   }
 }
 

@@ -94,8 +94,8 @@ typedef struct hev__vehicle_parts {
   hev__ice ice[HEV__PARTS_ICE];
   hev__em em[HEV__PARTS_EM];
 } hev__vehicle_parts;
-/* Move v's parts into *parts (v keeps none, so release it as usual),
- * freeing the oldest parts kept when there is no room. */
+/* Move v's parts of default maps into *parts (v keeps the others, which
+ * its release frees), freeing the oldest parts kept when there is no room. */
 void hev__vehicle_keep_parts(struct hev_vehicle *v, hev__vehicle_parts *parts);
 /* hev__vehicle_build taking from *parts (NULL: none) what was built from
  * the same parameters; the rest stays in *parts. */

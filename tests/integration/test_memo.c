@@ -33,6 +33,7 @@
 #include <cmocka.h>
 
 #include "control/memo.h"
+#include "control/optimiser.h"
 #include "sim/vehicle.h"
 
 static const char *const presets[] = {"parallel-full-suv",        "parallel-mild-hatchback", "parallel-phev-suv",
@@ -228,6 +229,91 @@ static void search_with_and_without(void **state) {
     }
   hev_context_destroy(with);
   hev_context_destroy(without);
+}
+
+/* The bound of a replay leaves out only candidates surely above the seed's
+ * cost. Two columns of a real step get a candidate of the same cost (the
+ * same record values): with zero battery power, where the bound's estimate
+ * is the cost itself, and with an ideal battery (R0 = 0), where the
+ * chemical and the terminal power differ only by rounding. The seed is the
+ * one in the column of the higher ICE speed; the other wins the tie (the
+ * lower ICE speed), bounded or not. */
+static void bound_keeps_ties(void **state) {
+  (void)state;
+  hev_context *ctx;
+  hev_spec *s;
+  hev_vehicle *v;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  assert_int_equal(hev_spec_from_preset(ctx, "parallel-full-suv", &s), HEV_OK);
+  assert_int_equal(hev_vehicle_create(ctx, s, &v), HEV_OK);
+  const hev__powertrain *pt = &v->pt;
+  hev__memo *memo = hev__memo_create(&v->alloc, 1, (size_t)1 << 20);
+  assert_non_null(memo);
+  hev__sup_decision sd = {0, 1, 1, 1, 1};
+  hev__ice_decision id;
+  memset(&id, 0, sizeof id);
+  id.allow_ice_on = id.allow_ice_off = 1;
+  id.power_min_W = -INFINITY;
+  id.power_max_W = INFINITY;
+  double s_per_lhv = 1.0 / pt->ice.lhv_J_per_g, soc = 0.55;
+  static const double p_bat_W[] = {0.0, 1.0, -1.0, 333.3, -333.3, 1234.5, -1234.5, 12345.6, -12345.6};
+  int compared = 0;
+  for (int ideal = 0; ideal < 2; ideal++)
+    for (size_t q = 0; q < sizeof p_bat_W / sizeof *p_bat_W; q++) {
+      if (!ideal && q > 0) break; /* with R0 > 0 only zero power ties the estimate */
+      hev__memo_clear(memo, 1);
+      hev__demand d = {60.0 / 3.6, 900.0, 900.0 * 60.0 / 3.6};
+      hev__hybrid_step *hs = v->hstep;
+      int32_t n = hev__hybrid_columns(pt, &d, soc, 1.0, 1.0, hs, v->cols);
+      hev__memo_step *ms = hev__memo_step_at(memo, 0, &d, hs->dcdc_hv_W, n);
+      assert_non_null(ms);
+      hev__choice ch;
+      hev__search_stats st;
+      assert_int_equal(hev__optimise_choose(pt, hs, v->cols, n, &sd, &id, s_per_lhv, &v->cand, memo, ms, 0, 0, &ch, &st),
+                       1);
+      /* two parallel columns, the second of the lower ICE speed */
+      int32_t a = -1, b = -1;
+      for (int32_t c = 0; c + 1 < n; c++)
+        if (v->cols[c].kind == HEV__COL_PARALLEL && v->cols[c + 1].kind == HEV__COL_PARALLEL &&
+            v->cols[c + 1].w_ice < v->cols[c].w_ice && !ms->cols[c].dead && !ms->cols[c + 1].dead) {
+          a = c, b = c + 1;
+          break;
+        }
+      assert_true(a >= 0 && ms->cols[a].n_levels > 4 && ms->cols[b].n_levels > 4);
+      /* a candidate cheaper than any other: no fuel, the battery at p (an
+       * ideal battery gives it all back, a real one at 0 W costs nothing) */
+      int32_t level = 2;
+      for (int k = 0; k < 2; k++) {
+        hev__cand_block *blk = &ms->cols[k ? b : a].blocks[level / 4];
+        int32_t gear = v->cols[k ? b : a].gear;
+        blk->fuel_map_g_per_s[level % 4] = 0.0;
+        blk->battery_power_W[level % 4] = p_bat_W[q];
+        blk->ice_power_W[level % 4] = 0.0;
+        blk->mech[level % 4] = 3 | gear << 2;
+      }
+      assert_non_null(hev__memo_choose(memo, ms, a, level)); /* the seed: column a's */
+      hev__hybrid_columns_at(pt, &d, soc, 1.0, 1.0, hs, v->cols, HEV__LAYOUT_OUTLINE);
+      if (ideal) hs->battery.r0_dis_ohm = hs->battery.r0_chg_ohm = 0.0;
+      hev__choice plain, bounded;
+      int64_t seeded = memo->seeded;
+      assert_int_equal(
+          hev__optimise_choose(pt, hs, v->cols, n, &sd, &id, s_per_lhv, &v->cand, memo, ms, 1, 0, &plain, &st), 1);
+      assert_int_equal(
+          hev__optimise_choose(pt, hs, v->cols, n, &sd, &id, s_per_lhv, &v->cand, memo, ms, 1, 1, &bounded, &st), 1);
+      assert_true(memo->seeded == seeded + 1); /* the seed was in the first pass */
+      if (plain.col != b || plain.level != level) /* the premise: the tie is the least, b wins it */
+        fail_msg("p %g W, R0 %s: the plain search chose column %d level %d, not %d", p_bat_W[q], ideal ? "0" : "> 0",
+                 (int)plain.col, (int)plain.level, (int)b);
+      if (bounded.col != plain.col || bounded.level != plain.level || bounded.admitted != plain.admitted)
+        fail_msg("p %g W, R0 %s: bounded column %d level %d, plain %d %d", p_bat_W[q], ideal ? "0" : "> 0",
+                 (int)bounded.col, (int)bounded.level, (int)plain.col, (int)plain.level);
+      compared++;
+    }
+  assert_int_equal(compared, 1 + (int)(sizeof p_bat_W / sizeof *p_bat_W));
+  hev__memo_destroy(&v->alloc, memo);
+  hev_vehicle_destroy(v);
+  hev_spec_destroy(s);
+  hev_context_destroy(ctx);
 }
 
 /* A procedure's runs (the test, the hot test, the regression's, the
@@ -479,6 +565,7 @@ int main(void) {
       cmocka_unit_test(replay_changes_nothing),
       cmocka_unit_test(search_with_and_without),
       cmocka_unit_test(procedures_with_and_without),
+      cmocka_unit_test(bound_keeps_ties),
       cmocka_unit_test(final_run_left_out),
       cmocka_unit_test(memo_size_key),
   };

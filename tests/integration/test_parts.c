@@ -3,8 +3,9 @@
  * again (lib/sim/vehicle.h, hev__vehicle_parts). That must change nothing:
  *  - a part taken again is byte for byte the part a fresh build makes, and
  *    so is every run of the vehicle, for every preset;
- *  - a part whose parameters differ in one bit, or that has a user map, is
- *    built, not taken; the parts kept stay for a later vehicle;
+ *  - a part whose parameters differ (each parameter its build reads, in its
+ *    last digits), or that has a user map, is built, not taken; the parts
+ *    kept stay for a later vehicle;
  *  - the parts kept are bounded (the oldest are freed) and all freed. */
 #include <math.h>
 #include <setjmp.h>
@@ -126,8 +127,10 @@ static void parts_taken_again_are_the_parts_built(void **state) {
  * user map is never taken. */
 static void parts_of_other_parameters_are_built(void **state) {
   (void)state;
+  counter counts = {0, 0, 0, 0};
+  hev_allocator al = {sizeof al, count_alloc, count_free, &counts};
   hev_context *ctx;
-  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  assert_int_equal(hev_context_create(&al, &ctx), HEV_OK);
   hev__vehicle_parts *parts = calloc(1, sizeof *parts);
   assert_non_null(parts);
   hev_spec *s;
@@ -184,16 +187,85 @@ static void parts_of_other_parameters_are_built(void **state) {
   w = build_from(&a, s, parts);
   assert_int_equal(w->pt.em[HEV_EM_P2].user_map, 1);
   assert_int_equal(parts->n_em, kept - 1); /* P0 taken only */
-  hev__vehicle_keep_parts(w, parts);
-  drop(w);
-  w = build_from(&a, s, parts); /* the user-map machine kept is not taken either */
-  assert_int_equal(w->pt.em[HEV_EM_P2].user_map, 1);
+  hev__vehicle_keep_parts(w, parts); /* P0 kept; the user-map machine is not (w's release frees it) */
   assert_int_equal(parts->n_em, kept);
+  assert_null(w->pt.em[HEV_EM_P0].efficiency);
+  assert_non_null(w->pt.em[HEV_EM_P2].efficiency);
+  drop(w);
+  w = build_from(&a, s, parts);
+  assert_int_equal(w->pt.em[HEV_EM_P2].user_map, 1);
+  assert_int_equal(parts->n_em, kept - 1);
   drop(w);
   hev__vehicle_free_parts(&a, parts);
   assert_int_equal(parts->n_ice + parts->n_em, 0);
   free(parts);
   hev_spec_destroy(s);
+  hev_context_destroy(ctx);
+  assert_int_equal(counts.live_blocks, 0); /* nothing leaked, nothing freed twice */
+}
+
+/* Each parameter the ICE's or a machine's build reads, changed in its last
+ * digits (or to another choice), makes that part built, not taken, and the
+ * part built is the fresh build's. */
+static void every_parameter_counts(void **state) {
+  (void)state;
+  static const char *const ice_keys[] = {"ice.rated_power_kW", "ice.rated_speed_rpm", "ice.idle_speed_rpm",
+                                         "ice.max_speed_rpm", "ice.peak_efficiency"};
+  static const char *const em_keys[] = {"em.p2.rated_power_kW",        "em.p2.max_torque_Nm",
+                                        "em.p2.max_speed_rpm",         "em.p2.reduction",
+                                        "em.p2.coupling_efficiency",   "em.p2.max_motor_power_kW",
+                                        "em.p2.max_generator_power_kW", "em.p2.peak_efficiency"};
+  static const struct {
+    const char *key, *value;
+  } choices[] = {{"ice.family", "si"}, {"fuel.type", "petrol_e5"}};
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  size_t n_num = sizeof ice_keys / sizeof *ice_keys + sizeof em_keys / sizeof *em_keys;
+  size_t n_all = n_num + sizeof choices / sizeof *choices;
+  for (size_t i = 0; i < n_all; i++) {
+    int is_ice = i < sizeof ice_keys / sizeof *ice_keys || i >= n_num;
+    hev_spec *s;
+    hev_vehicle *first, *fresh;
+    assert_int_equal(hev_spec_from_preset(ctx, "parallel-full-suv", &s), HEV_OK);
+    /* every value set, so that a change of one does not move a derived other */
+    for (size_t k = 0; k < n_num; k++) {
+      const char *key = k < sizeof ice_keys / sizeof *ice_keys ? ice_keys[k] : em_keys[k - sizeof ice_keys / sizeof *ice_keys];
+      double x;
+      assert_int_equal(hev_spec_get(s, key, &x), HEV_OK);
+      assert_int_equal(hev_spec_set(s, key, x), HEV_OK);
+    }
+    assert_int_equal(hev_vehicle_create(ctx, s, &first), HEV_OK);
+    hev__alloc a = first->alloc;
+    hev__vehicle_parts *parts = calloc(1, sizeof *parts);
+    assert_non_null(parts);
+    hev__vehicle_keep_parts(first, parts);
+    hev_vehicle_destroy(first);
+    const char *what;
+    if (i < n_num) {
+      what = i < sizeof ice_keys / sizeof *ice_keys ? ice_keys[i] : em_keys[i - sizeof ice_keys / sizeof *ice_keys];
+      double x;
+      assert_int_equal(hev_spec_get(s, what, &x), HEV_OK);
+      /* up for a rated power (the power limits set equal to it stay below), else down */
+      double f = strstr(what, "rated_power") ? 1.0 + 1e-9 : 1.0 - 1e-9;
+      if (hev_spec_set(s, what, x * f) != HEV_OK) fail_msg("%s: %s", what, hev_spec_error(s));
+    } else {
+      what = choices[i - n_num].key;
+      assert_int_equal(hev_spec_set_string(s, what, choices[i - n_num].value), HEV_OK);
+    }
+    struct hev_vehicle *w = build_from(&a, s, parts);
+    /* the changed part built (the one kept stays), the other taken */
+    if (parts->n_ice != (is_ice ? 1 : 0) || parts->n_em != (is_ice ? 0 : 1))
+      fail_msg("%s: %d ICEs and %d machines left of the parts kept", what, (int)parts->n_ice, (int)parts->n_em);
+    assert_int_equal(hev_vehicle_create(ctx, s, &fresh), HEV_OK);
+    same_ice(&w->pt.ice, &fresh->pt.ice, what);
+    same_em(&w->pt.em[HEV_EM_P2], &fresh->pt.em[HEV_EM_P2], what, HEV_EM_P2);
+    same_em(&w->pt.em[HEV_EM_P0], &fresh->pt.em[HEV_EM_P0], what, HEV_EM_P0);
+    hev_vehicle_destroy(fresh);
+    drop(w);
+    hev__vehicle_free_parts(&a, parts);
+    free(parts);
+    hev_spec_destroy(s);
+  }
   hev_context_destroy(ctx);
 }
 
@@ -240,6 +312,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(parts_taken_again_are_the_parts_built),
       cmocka_unit_test(parts_of_other_parameters_are_built),
+      cmocka_unit_test(every_parameter_counts),
       cmocka_unit_test(parts_kept_are_bounded),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
