@@ -133,8 +133,8 @@ static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const he
       continue;
     }
     if (replay) {
-      hev__hybrid_replay_column(pt, hs, col, rec, bound, ws);
       st->replayed++;
+      if (!hev__hybrid_replay_column(pt, hs, col, rec, bound, ws)) continue; /* nothing feasible to pick */
     } else {
       hev__hybrid_eval_column(pt, hs, col, ws);
       if (rec) hev__memo_keep(memo, ms, c, col->n_levels, 0, ws);

@@ -44,6 +44,11 @@ void hev__optimise_pick_avx2(const hev__cand_soa *ws, int32_t n, const hev__pick
   }
   out->n_feasible = n_feasible;
   for (int k = 0; k < 3; k++) { /* the least over the lanes, the first candidate of it */
+    if (!hev__any(hev__lt(least[k], inf))) { /* none in the pass */
+      out->level[k] = -1;
+      out->cost[k] = INFINITY;
+      continue;
+    }
     double v[HEV__LANES], i[HEV__LANES];
     _mm256_storeu_pd(v, least[k]);
     _mm256_storeu_pd(i, at[k]);

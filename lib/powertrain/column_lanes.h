@@ -175,6 +175,7 @@ int LANE_ENTRY(hev__hybrid_replay_column)(const hev__powertrain *pt, const hev__
   /* hev__replay_beyond in lanes */
   hev__vd s = hev__splat(bound ? bound->s_per_lhv : 0.0), cost = hev__splat(bound ? bound->cost : 0.0);
   hev__vd cost_abs = hev__abs(cost);
+  hev__vm any = hev__false();
   for (int32_t l = 0; l < n; l += LANES) {
     const hev__cand_block *blk = &rec->blocks[l / LANES];
     /* the records are read in the order the first run wrote them: ahead
@@ -203,6 +204,8 @@ int LANE_ENTRY(hev__hybrid_replay_column)(const hev__powertrain *pt, const hev__
     put_v(&r, mech_f, mech_p, l, out);
     __m128i g = _mm_srai_epi32(_mm_loadu_si128((const __m128i *)(const void *)blk->mech), 2);
     _mm_storeu_si128((__m128i *)(void *)(out->gear + l), g);
+    /* the lanes past the column's end are never read: not counted */
+    any = hev__or(any, hev__and(r.feasible, hev__lt(hev__iota(l), hev__splat((double)n))));
   }
-  return 1;
+  return 1 + hev__any(any);
 }

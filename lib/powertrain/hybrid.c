@@ -576,11 +576,13 @@ void hev__hybrid_replay_level(const hev__powertrain *pt, const hev__hybrid_step 
   out->preferred = r.preferred != 0;
 }
 
-void hev__hybrid_replay_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
-                               const hev__cand_record *rec, const hev__replay_bound *bound, const hev__cand_soa *out) {
+int hev__hybrid_replay_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                              const hev__cand_record *rec, const hev__replay_bound *bound, const hev__cand_soa *out) {
 #if HEVSIM_HAVE_AVX2
-  if (pt->lanes == 4 && hev__hybrid_replay_column_avx2(pt, hs, c, rec, bound, out)) return;
+  int lanes = pt->lanes == 4 ? hev__hybrid_replay_column_avx2(pt, hs, c, rec, bound, out) : 0;
+  if (lanes) return lanes - 1;
 #endif
+  int any = 0;
   for (int32_t l = 0; l < rec->n_levels; l++) { /* the battery as in hev__hybrid_eval_column */
     const hev__cand_block *blk = &rec->blocks[l / 4];
     int32_t q = l % 4, m = blk->mech[q];
@@ -604,5 +606,7 @@ void hev__hybrid_replay_column(const hev__powertrain *pt, const hev__hybrid_step
     out->battery_chem_W[l] = r.battery_chem_W;
     out->feasible[l] = r.feasible != 0;
     out->preferred[l] = r.preferred != 0;
+    any |= out->feasible[l];
   }
+  return any;
 }

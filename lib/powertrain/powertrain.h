@@ -274,8 +274,11 @@ typedef struct hev__replay_bound {
   double s_per_lhv; /* >= 0 */
   double cost;
 } hev__replay_bound;
-void hev__hybrid_replay_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
-                               const hev__cand_record *rec, const hev__replay_bound *bound, const hev__cand_soa *out);
+/* hev__hybrid_replay_column returns 1 if a candidate is feasible (0: the
+ * column has none to pick from); the _avx2 one 1 + that (0: left to the
+ * scalar code). */
+int hev__hybrid_replay_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                              const hev__cand_record *rec, const hev__replay_bound *bound, const hev__cand_soa *out);
 int hev__hybrid_replay_column_avx2(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
                                    const hev__cand_record *rec, const hev__replay_bound *bound,
                                    const hev__cand_soa *out);
