@@ -90,7 +90,7 @@ static hev__pick_rule rule_of(const hev__column *col, const hev__sup_decision *s
  * "The search's memo"). 0 if it is not. */
 static int seed_bound(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols,
                       const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
-                      const hev__memo_step *ms, hev__replay_bound *bound) {
+                      const hev__memo_step *ms, hev__cost_bound *bound) {
   if (!(s_per_lhv >= 0.0) || !ms->chosen) return 0;
   const hev__column *col = &cols[ms->chosen_col];
   const hev__cand_record *rec = &ms->cols[ms->chosen_col];
@@ -110,11 +110,11 @@ static int seed_bound(const hev__powertrain *pt, const hev__hybrid_step *hs, con
 static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols, int32_t n_cols,
                  const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
                  const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms, int outline, int want,
-                 int bounded, const hev__replay_bound *seed, pick p[3], hev__search_stats *st) {
+                 int bounded, const hev__cost_bound *seed, pick p[3], hev__search_stats *st) {
   /* bounded: the replays are bounded by the seed's cost, then by the first
    * pass's best so far (once it has one, the choice is its least) */
-  hev__replay_bound b = {s_per_lhv, INFINITY};
-  const hev__replay_bound *bound = NULL;
+  hev__cost_bound b = {s_per_lhv, INFINITY};
+  const hev__cost_bound *bound = NULL;
   if (seed) b = *seed, bound = &b;
   bounded = bounded && s_per_lhv >= 0.0;
   for (int32_t c = 0; c < n_cols; c++) {
@@ -136,7 +136,7 @@ static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const he
       st->replayed++;
       if (!hev__hybrid_replay_column(pt, hs, col, rec, bound, ws)) continue; /* nothing feasible to pick */
     } else {
-      hev__hybrid_eval_column(pt, hs, col, ws);
+      hev__hybrid_eval_column(pt, hs, col, rec ? NULL : bound, ws); /* a column recorded is costed in full */
       if (rec) hev__memo_keep(memo, ms, c, col->n_levels, 0, ws);
     }
     /* Pass k's best so far: an infinite cost is none (every cost offered
@@ -196,9 +196,8 @@ int hev__optimise_choose(const hev__powertrain *pt, const hev__hybrid_step *hs, 
    * is feasible, for the third pass. No choice changes: its candidates
    * could only win that pass, and ICE-on and ICE-off candidates never tie
    * (their ICE speeds differ). */
-  hev__replay_bound seed;
-  bounded = bounded && outline && ms;
-  int seeded = bounded && seed_bound(pt, hs, cols, sup, ice, s_per_lhv, ms, &seed);
+  hev__cost_bound seed;
+  int seeded = bounded && outline && ms && seed_bound(pt, hs, cols, sup, ice, s_per_lhv, ms, &seed);
   if (!sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, outline, 1, bounded, seeded ? &seed : NULL, p,
              &st))
     return -1;

@@ -43,10 +43,11 @@ typedef struct hev__choice {
  * 1 chosen, 0 none feasible. outline: the columns are an outline
  * (hev__hybrid_columns_at) and every one the search costs is replayed from
  * ms; -1 if one has no record (lay them out in full and search again).
- * bounded (with outline): the candidate an earlier run chose at this step,
- * if it is in the first pass now, bounds the replay (hev__replay_bound):
- * the same choice, but stats->feasible then counts only the candidates
- * costed (for a run whose steps' counts nobody reads). */
+ * bounded: the first pass's best so far bounds the later columns
+ * (hev__cost_bound), and with outline the candidate an earlier run chose
+ * at this step, if it is in the first pass now, bounds them all: the same
+ * choice, but stats->feasible then counts only the candidates costed (for
+ * a run whose steps' counts nobody reads). */
 int hev__optimise_choose(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols,
                          int32_t n_cols, const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
                          const hev__cand_soa *ws, struct hev__memo *memo, struct hev__memo_step *ms, int outline,

@@ -109,10 +109,29 @@ size_t LANE_ENTRY(hev__hybrid_lane_bytes)(const hev__powertrain *pt) {
  * goes down, and the optimiser reads nothing else of an infeasible
  * candidate. */
 HOT void planned_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, hk_shape sh,
-                   const hev__cand_soa *out) {
+                   const hev__cost_bound *bound, const hev__cand_soa *out) {
   lane_block *w = (lane_block *)(((uintptr_t)out->lanes + 63) & ~(uintptr_t)63);
   int32_t nb = (c->n_levels + LANES - 1) / LANES, slots = n_slots_v(sh);
   for (int32_t b = 0; b < nb; b++) plan_v(pt, hs, c, sh, b * LANES, &w[b].plan, &w[b].r, out->gear + b * LANES);
+  if (bound) { /* hev__cost_bound with lossless machines: out before their maps */
+    double fixed = hs->dcdc_hv_W + pt->eps.hv_aux_W;
+    hev__vd s = hev__splat(bound->s_per_lhv), cost = hev__splat(bound->cost);
+    hev__vd tol0 = hev__splat(fabs(bound->cost)), fixed_v = hev__splat(fixed), fixed_abs = hev__splat(fabs(fixed));
+    for (int32_t b = 0; b < nb; b++) {
+      hk_cand_v *r = &w[b].r;
+      if (!hev__any(r->feasible)) continue; /* its plan may be unset */
+      hev__vd p = r->sum_el_W + fixed_v, mag = hev__abs(r->sum_el_W) + fixed_abs;
+      for (int32_t k = 0; k < slots; k++) {
+        /* what slot k's machine takes at its shaft (at the machine, for the
+         * planetary one): its electric power is at least that */
+        hev__vd g = sh.kind == HEV__COL_SPLIT && k == 0 ? c->pla_row.w * w[b].plan.t_pla : w[b].plan.given[k];
+        p = p + g;
+        mag = mag + hev__abs(g);
+      }
+      hev__vd tol = 1e-12 * (hev__abs(r->fuel_g_per_s) + s * mag + tol0);
+      r->feasible = hev__andnot(r->feasible, hev__gt((r->fuel_g_per_s + s * p) - cost, tol));
+    }
+  }
   for (int32_t s = 0; s < slots; s++)
     for (int32_t b = 0; b < nb; b++)
       if (hev__any(w[b].r.feasible)) slot_v(pt, c, sh, s, &w[b].plan, &w[b].r);
@@ -132,17 +151,17 @@ HOT void planned_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const 
 #define SHAPE(K, N_IN, P2, N_P3, N_OUT, N_GEN, UNIT)                                                              \
   if (sh.kind == (K) && sh.n_in == (N_IN) && sh.p2 == (P2) && sh.n_p3 == (N_P3) && sh.n_out == (N_OUT) &&          \
       sh.n_gen == (N_GEN) && sh.unit_slip == (UNIT)) {                                                              \
-    planned_v(pt, hs, c, (hk_shape){(K), (N_IN), (P2), (N_P3), (N_OUT), (N_GEN), (UNIT)}, out);                   \
+    planned_v(pt, hs, c, (hk_shape){(K), (N_IN), (P2), (N_P3), (N_OUT), (N_GEN), (UNIT)}, bound, out);            \
     return 1;                                                                                                        \
   }
 
 int LANE_ENTRY(hev__hybrid_eval_column)(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
-                                 const hev__cand_soa *out) {
+                                        const hev__cost_bound *bound, const hev__cand_soa *out) {
   int32_t n = c->n_levels, kind = c->kind;
   if (hev__planned(kind) && n >= 2) {
     hk_shape sh = hev__shape_of(c, kind);
     SHAPE_LIST
-    planned_v(pt, hs, c, sh, out);
+    planned_v(pt, hs, c, sh, bound, out);
     return 1;
   }
   if (kind == HEV__COL_ELECTRIC && n >= 2) { /* braking: the regeneration levels */
@@ -168,7 +187,7 @@ int LANE_ENTRY(hev__hybrid_eval_column)(const hev__powertrain *pt, const hev__hy
  * battery (or within the bound) gets its flags only: the optimiser's pick
  * and the scalar loop read nothing else of an infeasible candidate. */
 int LANE_ENTRY(hev__hybrid_replay_column)(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
-                                          const hev__cand_record *rec, const hev__replay_bound *bound,
+                                          const hev__cand_record *rec, const hev__cost_bound *bound,
                                           const hev__cand_soa *out) {
   int32_t n = rec->n_levels;
   hev__vd factor = hev__splat(c->fuel_factor);

@@ -516,7 +516,7 @@ size_t hev__hybrid_lane_bytes(const hev__powertrain *pt) {
     break
 
 void hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
-                             const hev__cand_soa *out) {
+                             const hev__cost_bound *bound, const hev__cand_soa *out) {
   int32_t n = c->n_levels, kind = c->kind;
   assert(!c->outline); /* an outline has no machines to cost */
   if (c->dead) { /* every candidate infeasible, known from the column (column_dead) */
@@ -524,8 +524,9 @@ void hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *
     return;
   }
 #if HEVSIM_HAVE_AVX2
-  if (pt->lanes == 4 && out->lanes && hev__hybrid_eval_column_avx2(pt, hs, c, out)) return;
+  if (pt->lanes == 4 && out->lanes && hev__hybrid_eval_column_avx2(pt, hs, c, bound, out)) return;
 #endif
+  (void)bound; /* the scalar code costs every candidate */
   switch (kind) {
     SCALAR_LOOP(HEV__COL_STOP);
     SCALAR_LOOP(HEV__COL_IDLE);
@@ -577,7 +578,7 @@ void hev__hybrid_replay_level(const hev__powertrain *pt, const hev__hybrid_step 
 }
 
 int hev__hybrid_replay_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
-                              const hev__cand_record *rec, const hev__replay_bound *bound, const hev__cand_soa *out) {
+                              const hev__cand_record *rec, const hev__cost_bound *bound, const hev__cand_soa *out) {
 #if HEVSIM_HAVE_AVX2
   int lanes = pt->lanes == 4 ? hev__hybrid_replay_column_avx2(pt, hs, c, rec, bound, out) : 0;
   if (lanes) return lanes - 1;

@@ -253,34 +253,37 @@ int32_t hev__hybrid_lanes_available(void);
 /* Bytes of the workspace hev__hybrid_eval_column needs besides the arrays
  * (hev__cand_soa.lanes; 0: none), for pt->lanes. */
 size_t hev__hybrid_lane_bytes(const hev__powertrain *pt);
+/* A cost the search's choice is known to be at most (a candidate of the
+ * first pass has it): an evaluation or a replay may leave out, as
+ * infeasible, a candidate whose cost (eqs. 9-10) is surely above it. With
+ * s_per_lhv >= 0 the cost is at least fuel + s_per_lhv * P_bat, since the
+ * chemical power OCV * I is at least the terminal power U * I (the ohmic
+ * loss R I^2 >= 0), and P_bat (eq. 7) at least the sum of the machines'
+ * shaft powers and the bus's fixed loads, a machine's electric power being
+ * at least its shaft power (eq. 1 with efficiencies <= 1, both ways);
+ * "surely" leaves a relative margin of 1e-12 for the rounding. Never for a
+ * column being recorded: what it leaves out is not costed. */
+typedef struct hev__cost_bound {
+  double s_per_lhv; /* >= 0 */
+  double cost;
+} hev__cost_bound;
 /* column_avx2.c: the workspace, and the column in lanes (0 if the column is
  * left to the scalar code). */
 size_t hev__hybrid_lane_bytes_avx2(const hev__powertrain *pt);
 int hev__hybrid_eval_column_avx2(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
-                                 const hev__cand_soa *out);
+                                 const hev__cost_bound *bound, const hev__cand_soa *out);
 /* Column c's candidates from its record (the same column of the same
  * demand, an earlier run) and the battery's answer at this step's state:
  * the numbers hev__hybrid_eval_column gives (the same code for the
  * battery, the record's values for the rest). c->fuel_factor must be
  * finite and > 0 (then fuel_factor * 0 = 0 where the fuel is cut). */
-/* A cost the search's choice is known to be at most (a candidate of the
- * first pass has it): a replay may leave out, as infeasible and without
- * the battery's answer, a candidate whose cost (eqs. 9-10) is surely above
- * it. With s_per_lhv >= 0 the cost is at least fuel + s_per_lhv * P_bat,
- * since the chemical power OCV * I is at least the terminal power U * I
- * (the ohmic loss R I^2 >= 0); "surely" leaves a relative margin of 1e-12
- * for the rounding. */
-typedef struct hev__replay_bound {
-  double s_per_lhv; /* >= 0 */
-  double cost;
-} hev__replay_bound;
 /* hev__hybrid_replay_column returns 1 if a candidate is feasible (0: the
  * column has none to pick from); the _avx2 one 1 + that (0: left to the
  * scalar code). */
 int hev__hybrid_replay_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
-                              const hev__cand_record *rec, const hev__replay_bound *bound, const hev__cand_soa *out);
+                              const hev__cand_record *rec, const hev__cost_bound *bound, const hev__cand_soa *out);
 int hev__hybrid_replay_column_avx2(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
-                                   const hev__cand_record *rec, const hev__replay_bound *bound,
+                                   const hev__cand_record *rec, const hev__cost_bound *bound,
                                    const hev__cand_soa *out);
 /* Candidate `level` of column c from its record, as
  * hev__hybrid_replay_column gives it without a bound (its feasible,
@@ -289,7 +292,7 @@ void hev__hybrid_replay_level(const hev__powertrain *pt, const hev__hybrid_step 
                               const hev__cand_record *rec, int32_t level, hev__cand *out);
 /* 1 if the bound leaves out a candidate of fuel rate fuel (the cold-start
  * factor's) and terminal power p (bound NULL: never). */
-static inline int hev__replay_beyond(const hev__replay_bound *bound, double fuel, double p) {
+static inline int hev__replay_beyond(const hev__cost_bound *bound, double fuel, double p) {
   if (!bound) return 0;
   double b_p = bound->s_per_lhv * p, tol = 1e-12 * (fabs(fuel) + fabs(b_p) + fabs(bound->cost));
   return (fuel + b_p) - bound->cost > tol; /* NaN: no */
@@ -340,8 +343,12 @@ void hev__hybrid_eval_kept(const hev__powertrain *pt, const hev__hybrid_step *hs
 void hev__hybrid_eval_replay(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
                              const hev__op_record *rec, hev__op *op);
 /* Every candidate of column c, only what the optimiser needs, into out:
- * the same numbers hev__hybrid_eval gives (it is the same code). */
+ * the same numbers hev__hybrid_eval gives (it is the same code). bound
+ * (NULL: none): in lanes, a planned column's candidate whose cost with
+ * lossless machines is surely above it is left out after the power
+ * distribution, before the machines' maps and the battery
+ * (hev__cost_bound). */
 void hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
-                             const hev__cand_soa *out);
+                             const hev__cost_bound *bound, const hev__cand_soa *out);
 
 #endif /* HEV_POWERTRAIN_POWERTRAIN_H */

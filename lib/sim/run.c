@@ -85,6 +85,7 @@ int hev__run_cycle(struct hev_vehicle *v, const struct hev_cycle *c, const hev__
        * callback, and in the state the run ends with */
       v->memo_bounded = !io->trace && !io->sink && !(r == v->repeats - 1 && k == steps - 1);
       if ((st = hev__run_step(v, dt, speed, accel, slope))) {
+        v->memo_bounded = 0; /* a later hev_step's count is read */
         hev__err_prefix(&v->err, c->name);
         return st;
       }

@@ -228,7 +228,8 @@ static int choose(struct hev_vehicle *v, const hev__demand *d, const hev__sup_de
     int32_t n = hev__hybrid_columns(pt, d, soc, dt, cold, v->hstep, v->cols);
     hev__memo_step *ms = v->memo_on ? hev__memo_step_at(v->memo, v->memo_step, d, v->hstep->dcdc_hv_W, n) : NULL;
     hev__choice ch;
-    found = hev__optimise_choose(pt, v->hstep, v->cols, n, sd, id, s_per_lhv, &v->cand, v->memo, ms, 0, 0, &ch, &stats);
+    found = hev__optimise_choose(pt, v->hstep, v->cols, n, sd, id, s_per_lhv, &v->cand, v->memo, ms, 0,
+                                 v->memo_bounded, &ch, &stats);
     if (found == 1) { /* as hev__optimise_columns, the chosen candidate kept for the next runs */
       hev__hybrid_eval_kept(pt, v->hstep, &v->cols[ch.col], ch.level, out,
                             ms ? hev__memo_choose(v->memo, ms, ch.col, ch.level) : NULL);

@@ -316,6 +316,60 @@ static void bound_keeps_ties(void **state) {
   hev_context_destroy(ctx);
 }
 
+/* A run whose steps' feasible counts nobody reads (no trace) bounds its
+ * columns by the first pass's best so far (hev__cost_bound, in lanes):
+ * every hybrid preset over WLTC 3b, UDDS and US06, cold, without a trace,
+ * gives the summary of the same run with a trace (not bounded) and of the
+ * scalar code (which costs every candidate), and its last state the trace's
+ * last. */
+static void bounded_runs_change_nothing(void **state) {
+  (void)state;
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  static const char *const cycles[] = {"wltc3b", "udds", "us06"};
+  for (size_t i = 0; i < sizeof presets / sizeof *presets; i++)
+    for (size_t k = 0; k < sizeof cycles / sizeof *cycles; k++) {
+      hev_cycle *c;
+      hev_spec *s;
+      hev_vehicle *v;
+      assert_int_equal(hev_cycle_builtin(ctx, cycles[k], &c), HEV_OK);
+      assert_int_equal(hev_spec_from_preset(ctx, presets[i], &s), HEV_OK);
+      assert_int_equal(hev_vehicle_create(ctx, s, &v), HEV_OK);
+      hev_cycle_info info = HEV_CYCLE_INFO_INIT;
+      assert_int_equal(hev_cycle_get_info(c, &info), HEV_OK);
+      int64_t n = info.n_samples - 1;
+      hev_state *trace = calloc((size_t)n, sizeof *trace), last;
+      assert_non_null(trace);
+      trace[0].struct_size = sizeof *trace;
+      hev_summary r[3];
+      for (int m = 0; m < 3; m++) { /* bounded, traced, scalar */
+        hev_run_options o = HEV_RUN_OPTIONS_INIT;
+        o.ice_start = HEV_ICE_START_COLD;
+        if (m == 1) o.trace = trace, o.trace_capacity = n;
+        v->pt.lanes = m == 2 ? 1 : hev__hybrid_lanes_available();
+        memset(&r[m], 0, sizeof r[m]);
+        r[m].struct_size = sizeof r[m];
+        assert_int_equal(hev_run(v, c, &o, &r[m], NULL, NULL), HEV_OK);
+        if (m == 0) {
+          memset(&last, 0, sizeof last);
+          last.struct_size = sizeof last;
+          assert_int_equal(hev_get_state(v, &last), HEV_OK);
+        }
+      }
+      for (int m = 1; m < 3; m++)
+        if (memcmp(&r[0], &r[m], sizeof r[0]) != 0)
+          fail_msg("%s over %s: the bounded run's summary differs from the %s one (fuel %.17g / %.17g g)", presets[i],
+                   cycles[k], m == 1 ? "traced" : "scalar", r[0].fuel_g, r[m].fuel_g);
+      if (memcmp(&last, &trace[n - 1], sizeof last) != 0)
+        fail_msg("%s over %s: the bounded run's last state differs from the trace's", presets[i], cycles[k]);
+      free(trace);
+      hev_vehicle_destroy(v);
+      hev_spec_destroy(s);
+      hev_cycle_destroy(c);
+    }
+  hev_context_destroy(ctx);
+}
+
 /* A procedure's runs (the test, the hot test, the regression's, the
  * search's) share one memo: the same results as without it. */
 static void procedures_with_and_without(void **state) {
@@ -566,6 +620,7 @@ int main(void) {
       cmocka_unit_test(search_with_and_without),
       cmocka_unit_test(procedures_with_and_without),
       cmocka_unit_test(bound_keeps_ties),
+      cmocka_unit_test(bounded_runs_change_nothing),
       cmocka_unit_test(final_run_left_out),
       cmocka_unit_test(memo_size_key),
   };

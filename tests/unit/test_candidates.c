@@ -66,7 +66,7 @@ static int32_t check_demand(fixture *f, double v_kmh, double p_kW, double soc, i
   for (int32_t c = 0; c < n; c++) {
     const hev__column *col = &v->cols[c];
     assert_true(col->n_levels >= 1 && col->n_levels <= hev__hybrid_max_levels(pt));
-    hev__hybrid_eval_column(pt, v->hstep, col, &v->cand);
+    hev__hybrid_eval_column(pt, v->hstep, col, NULL, &v->cand);
     for (int32_t l = 0; l < col->n_levels; l++) {
       if (all >= f->cap) {
         f->cap = f->cap ? 2 * f->cap : 4096;
