@@ -107,6 +107,25 @@ static int seed_bound(const hev__powertrain *pt, const hev__hybrid_step *hs, con
   return 1;
 }
 
+/* In a full layout, the candidate at prev (the last step's choice: its
+ * column and level, if this step has them), evaluated, if it is in the
+ * first pass: the same bound as seed_bound's. */
+static int seed_eval(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols, int32_t n_cols,
+                     const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
+                     const hev__choice *prev, hev__cost_bound *bound) {
+  if (!(s_per_lhv >= 0.0) || !prev || prev->col < 0 || prev->col >= n_cols) return 0;
+  const hev__column *col = &cols[prev->col];
+  if (prev->level < 0 || prev->level >= col->n_levels || col->dead || col->outline) return 0;
+  hev__pick_rule rule = rule_of(col, sup, ice, s_per_lhv);
+  hev__op op;
+  hev__hybrid_eval(pt, hs, col, prev->level, &op); /* the bits the column's evaluation gives it */
+  double cost = op.fuel_g_per_s + s_per_lhv * op.battery_chem_W; /* eqs. 9-10 */
+  if (!op.feasible || !op.preferred || !isfinite(cost) || !admits(&rule, op.ice_power_W, op.battery_power_W)) return 0;
+  bound->s_per_lhv = s_per_lhv;
+  bound->cost = cost;
+  return 1;
+}
+
 static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols, int32_t n_cols,
                  const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
                  const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms, int outline, int want,
@@ -186,7 +205,7 @@ static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const he
 int hev__optimise_choose(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols,
                          int32_t n_cols, const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
                          const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms, int outline, int bounded,
-                         hev__choice *choice, hev__search_stats *stats) {
+                         const hev__choice *prev, hev__choice *choice, hev__search_stats *stats) {
   /* The passes of hev__optimise: [0] admitted and within the torque
    * reserve, [1] admitted and feasible, [2] feasible. */
   pick p[3] = {{-1, 0, 0, 0.0, 0.0}, {-1, 0, 0, 0.0, 0.0}, {-1, 0, 0, 0.0, 0.0}};
@@ -197,12 +216,17 @@ int hev__optimise_choose(const hev__powertrain *pt, const hev__hybrid_step *hs, 
    * could only win that pass, and ICE-on and ICE-off candidates never tie
    * (their ICE speeds differ). */
   hev__cost_bound seed;
-  int seeded = bounded && outline && ms && seed_bound(pt, hs, cols, sup, ice, s_per_lhv, ms, &seed);
+  int seeded = !bounded ? 0
+               : outline  ? ms && seed_bound(pt, hs, cols, sup, ice, s_per_lhv, ms, &seed)
+                          : seed_eval(pt, hs, cols, n_cols, sup, ice, s_per_lhv, prev, &seed);
   if (!sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, outline, 1, bounded, seeded ? &seed : NULL, p,
              &st))
     return -1;
   assert(!seeded || p[0].col >= 0); /* the seed itself is never left out */
-  if (seeded && p[0].col < 0) return -1; /* cannot be; if it were, the step is searched in full */
+  if (seeded && p[0].col < 0) /* cannot be; if it were, the step is searched in full */
+    return outline ? -1
+                   : hev__optimise_choose(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, 0, 0, NULL, choice,
+                                          stats);
   if (p[0].col < 0 && p[1].col < 0 &&
       !sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, outline, 0, 0, NULL, p, &st))
     return -1;
@@ -223,7 +247,7 @@ int hev__optimise_columns(const hev__powertrain *pt, const hev__hybrid_step *hs,
                           double s_per_lhv, const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms,
                           hev__op *best, hev__search_stats *stats) {
   hev__choice ch;
-  int found = hev__optimise_choose(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, 0, 0, &ch, stats);
+  int found = hev__optimise_choose(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, 0, 0, NULL, &ch, stats);
   if (found <= 0) return 0;
   hev__hybrid_eval(pt, hs, &cols[ch.col], ch.level, best); /* the chosen one in full */
   best->admitted = ch.admitted;

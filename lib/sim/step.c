@@ -17,6 +17,7 @@ void hev__vehicle_reset(struct hev_vehicle *v, double time0_s) {
   uint32_t size = v->state.struct_size;
   memset(&v->state, 0, sizeof v->state);
   memset(&v->tot, 0, sizeof v->tot);
+  v->last_choice.col = -1;
   v->state.struct_size = size;
   v->time0_s = time0_s;
   v->state.soc = v->pt.hybrid ? v->soc0 : 0.0;
@@ -206,7 +207,7 @@ static int choose(struct hev_vehicle *v, const hev__demand *d, const hev__sup_de
     hev__choice ch;
     if (ms)
       found = hev__optimise_choose(pt, v->hstep, v->cols, n, sd, id, s_per_lhv, &v->cand, v->memo, ms, 1,
-                                   v->memo_bounded, &ch, &stats);
+                                   v->memo_bounded, NULL, &ch, &stats);
     if (found >= 0) v->memo->outlined++;
     if (found == 1) {
       /* the chosen candidate: replayed if an earlier run chose it too, else
@@ -229,7 +230,8 @@ static int choose(struct hev_vehicle *v, const hev__demand *d, const hev__sup_de
     hev__memo_step *ms = v->memo_on ? hev__memo_step_at(v->memo, v->memo_step, d, v->hstep->dcdc_hv_W, n) : NULL;
     hev__choice ch;
     found = hev__optimise_choose(pt, v->hstep, v->cols, n, sd, id, s_per_lhv, &v->cand, v->memo, ms, 0,
-                                 v->memo_bounded, &ch, &stats);
+                                 v->memo_bounded, &v->last_choice, &ch, &stats);
+    if (found == 1) v->last_choice = ch; /* the next step's first guess */
     if (found == 1) { /* as hev__optimise_columns, the chosen candidate kept for the next runs */
       hev__hybrid_eval_kept(pt, v->hstep, &v->cols[ch.col], ch.level, out,
                             ms ? hev__memo_choose(v->memo, ms, ch.col, ch.level) : NULL);

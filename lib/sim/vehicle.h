@@ -7,6 +7,7 @@
 
 #include "core/core.h"
 #include "model/fuel.h"
+#include "control/optimiser.h"
 #include "powertrain/powertrain.h"
 
 struct hev_spec;
@@ -49,6 +50,7 @@ struct hev_vehicle {
   hev__cand_soa cand;      /* one column's candidates, hev__hybrid_max_levels entries each */
   void *cand_mem;          /* the one allocation behind cand */
   hev__op hop;             /* the chosen candidate of the last hybrid step */
+  hev__choice last_choice; /* its column and level in a full layout (col -1: none), a bound's first guess */
   hev__op hop_try;         /* a deficit step's trial */
   double soc0;        /* initial SoC of the run */
   double s_const;     /* equivalence factor in force (ecms.s_const, or the run's) */

@@ -269,7 +269,7 @@ static void bound_keeps_ties(void **state) {
       assert_non_null(ms);
       hev__choice ch;
       hev__search_stats st;
-      assert_int_equal(hev__optimise_choose(pt, hs, v->cols, n, &sd, &id, s_per_lhv, &v->cand, memo, ms, 0, 0, &ch, &st),
+      assert_int_equal(hev__optimise_choose(pt, hs, v->cols, n, &sd, &id, s_per_lhv, &v->cand, memo, ms, 0, 0, NULL, &ch, &st),
                        1);
       /* two parallel columns, the second of the lower ICE speed */
       int32_t a = -1, b = -1;
@@ -297,9 +297,9 @@ static void bound_keeps_ties(void **state) {
       hev__choice plain, bounded;
       int64_t seeded = memo->seeded;
       assert_int_equal(
-          hev__optimise_choose(pt, hs, v->cols, n, &sd, &id, s_per_lhv, &v->cand, memo, ms, 1, 0, &plain, &st), 1);
+          hev__optimise_choose(pt, hs, v->cols, n, &sd, &id, s_per_lhv, &v->cand, memo, ms, 1, 0, NULL, &plain, &st), 1);
       assert_int_equal(
-          hev__optimise_choose(pt, hs, v->cols, n, &sd, &id, s_per_lhv, &v->cand, memo, ms, 1, 1, &bounded, &st), 1);
+          hev__optimise_choose(pt, hs, v->cols, n, &sd, &id, s_per_lhv, &v->cand, memo, ms, 1, 1, NULL, &bounded, &st), 1);
       assert_true(memo->seeded == seeded + 1); /* the seed was in the first pass */
       if (plain.col != b || plain.level != level) /* the premise: the tie is the least, b wins it */
         fail_msg("p %g W, R0 %s: the plain search chose column %d level %d, not %d", p_bat_W[q], ideal ? "0" : "> 0",
