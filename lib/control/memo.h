@@ -42,7 +42,7 @@ typedef struct hev__memo {
   int64_t recorded, replayed; /* columns, since the memo was made (for the tests and benchmarks) */
   int64_t outlined;           /* steps searched on an outline of their columns (step.c) */
   int64_t chosen_replayed;    /* steps whose chosen candidate was replayed from its record (step.c) */
-  int64_t seeded;             /* steps whose replay an earlier run's choice bounded (optimiser.c) */
+  int64_t seeded;             /* steps whose replay an earlier run's choice bounded (optimiser.c; not the last step's) */
 } hev__memo;
 
 /* A memo for n_steps steps with at most budget_bytes of records; NULL when

@@ -222,8 +222,11 @@ int hev__optimise_choose(const hev__powertrain *pt, const hev__hybrid_step *hs, 
   if (!sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, outline, 1, bounded, seeded ? &seed : NULL, p,
              &st))
     return -1;
-  assert(!seeded || p[0].col >= 0); /* the seed itself is never left out */
-  if (seeded && p[0].col < 0) /* cannot be; if it were, the step is searched in full */
+  /* The seed is a candidate of the first pass, so the pass's least costs at
+   * most as much (the same bits: the sweep costs it with the same code). */
+  int seed_kept = !seeded || (p[0].col >= 0 && p[0].cost <= seed.cost);
+  assert(seed_kept);
+  if (!seed_kept) /* cannot be; if it were, the step is searched again unbounded */
     return outline ? -1
                    : hev__optimise_choose(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, 0, 0, NULL, choice,
                                           stats);
@@ -231,7 +234,7 @@ int hev__optimise_choose(const hev__powertrain *pt, const hev__hybrid_step *hs, 
       !sweep(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, outline, 0, 0, NULL, p, &st))
     return -1;
   if (stats) *stats = st;
-  if (memo) memo->replayed += st.replayed, memo->seeded += seeded; /* a search that gave up (-1) is not counted */
+  if (memo) memo->replayed += st.replayed, memo->seeded += seeded && outline; /* a search that gave up (-1) is not counted */
   for (int k = 0; k < 3; k++) {
     if (p[k].col < 0) continue;
     choice->col = p[k].col;

@@ -316,6 +316,100 @@ static void bound_keeps_ties(void **state) {
   hev_context_destroy(ctx);
 }
 
+/* The bounded evaluation leaves out only candidates whose cost is above the
+ * bound: for every planned column of every hybrid preset at a grid of
+ * demands, with the bound at the cost of one candidate after another, each
+ * candidate of cost at most the bound keeps its bits, and some of those
+ * above it are left out (else this proves nothing). Also with nearly
+ * lossless machines and battery (peak efficiency 0.999, R0 / 100), where
+ * the bound's estimate is nearly the cost: an estimate a few per mille too
+ * high leaves out a candidate it must keep. */
+static void bounded_evaluation_leaves_out_only_dearer(void **state) {
+  (void)state;
+  static const double speeds_kmh[] = {8.0, 35.0, 70.0, 120.0};
+  static const double powers_kW[] = {-20.0, 3.0, 15.0, 40.0, 70.0};
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  long kept = 0, left_out = 0;
+  for (size_t i = 0; i < 2 * (sizeof presets / sizeof *presets); i++) {
+    hev_spec *s;
+    hev_vehicle *v;
+    size_t preset = i % (sizeof presets / sizeof *presets);
+    assert_int_equal(hev_spec_from_preset(ctx, presets[preset], &s), HEV_OK);
+    if (i >= sizeof presets / sizeof *presets) { /* nearly lossless */
+      static const char *const pos[] = {"p0", "p1", "p2", "p2_pla", "p3f", "p3r", "p4f", "p4r"};
+      for (size_t k = 0; k < sizeof pos / sizeof *pos; k++) {
+        char key[64];
+        double kw;
+        snprintf(key, sizeof key, "em.%s.rated_power_kW", pos[k]);
+        if (hev_spec_get(s, key, &kw) != HEV_OK || !(kw > 0.0)) continue;
+        snprintf(key, sizeof key, "em.%s.peak_efficiency", pos[k]);
+        assert_int_equal(hev_spec_set(s, key, 0.999), HEV_OK);
+      }
+      assert_int_equal(hev_spec_set(s, "battery.r0_factor", 0.01), HEV_OK);
+    }
+    assert_int_equal(hev_vehicle_create(ctx, s, &v), HEV_OK);
+    const hev__powertrain *pt = &v->pt;
+    if (pt->lanes != 4) { /* the bound is the lanes' */
+      hev_vehicle_destroy(v);
+      hev_spec_destroy(s);
+      continue;
+    }
+    int32_t max_lev = hev__hybrid_max_levels(pt);
+    double *cost = calloc((size_t)max_lev, sizeof *cost);
+    int32_t *feasible = calloc((size_t)max_lev, sizeof *feasible);
+    assert_non_null(cost);
+    assert_non_null(feasible);
+    double s_per_lhv = 2.5 / pt->ice.lhv_J_per_g;
+    const hev__cand_soa *ws = &v->cand;
+    for (size_t a = 0; a < sizeof speeds_kmh / sizeof *speeds_kmh; a++)
+      for (size_t b = 0; b < sizeof powers_kW / sizeof *powers_kW; b++) {
+        hev__demand d;
+        d.speed_mps = speeds_kmh[a] / 3.6;
+        d.power_W = 1000.0 * powers_kW[b];
+        d.force_N = d.power_W / d.speed_mps;
+        int32_t n = hev__hybrid_columns(pt, &d, 0.55, 1.0, 1.0, v->hstep, v->cols);
+        for (int32_t c = 0; c < n; c++) {
+          const hev__column *col = &v->cols[c];
+          int planned = col->kind == HEV__COL_PARALLEL || col->kind == HEV__COL_OVERRUN || col->kind == HEV__COL_SERIES ||
+                        col->kind == HEV__COL_SPLIT; /* the kernel's planned columns */
+          if (!planned || col->n_levels < 2 || col->dead) continue;
+          hev__hybrid_eval_column(pt, v->hstep, col, NULL, ws);
+          for (int32_t l = 0; l < col->n_levels; l++) {
+            feasible[l] = ws->feasible[l];
+            cost[l] = ws->fuel_g_per_s[l] + s_per_lhv * ws->battery_chem_W[l];
+          }
+          for (int32_t j = 0; j < col->n_levels; j += 3) {
+            if (!feasible[j]) continue;
+            hev__cost_bound bound = {s_per_lhv, cost[j]};
+            hev__hybrid_eval_column(pt, v->hstep, col, &bound, ws);
+            for (int32_t l = 0; l < col->n_levels; l++) {
+              if (!feasible[l]) continue;
+              double c_l = ws->fuel_g_per_s[l] + s_per_lhv * ws->battery_chem_W[l];
+              if (cost[l] <= cost[j]) {
+                if (!ws->feasible[l] || memcmp(&c_l, &cost[l], sizeof c_l) != 0)
+                  fail_msg("%s%s, %.0f km/h, %.0f kW, column %d (kind %d): level %d of cost %.17g left out by the "
+                           "bound %.17g",
+                           presets[preset], preset == i ? "" : " (nearly lossless)", speeds_kmh[a], powers_kW[b],
+                           (int)c, (int)col->kind, (int)l, cost[l], cost[j]);
+                kept++;
+              } else if (!ws->feasible[l]) {
+                left_out++;
+              }
+            }
+          }
+        }
+      }
+    free(cost);
+    free(feasible);
+    hev_vehicle_destroy(v);
+    hev_spec_destroy(s);
+  }
+  if (hev__hybrid_lanes_available() == 4) assert_true(kept > 10000 && left_out > 10000);
+  printf("bounded evaluation: %ld candidates at most the bound kept, %ld above it left out\n", kept, left_out);
+  hev_context_destroy(ctx);
+}
+
 /* A run whose steps' feasible counts nobody reads (no trace) bounds its
  * columns by the first pass's best so far (hev__cost_bound, in lanes):
  * every hybrid preset over WLTC 3b, UDDS and US06, cold, without a trace,
@@ -621,6 +715,7 @@ int main(void) {
       cmocka_unit_test(procedures_with_and_without),
       cmocka_unit_test(bound_keeps_ties),
       cmocka_unit_test(bounded_runs_change_nothing),
+      cmocka_unit_test(bounded_evaluation_leaves_out_only_dearer),
       cmocka_unit_test(final_run_left_out),
       cmocka_unit_test(memo_size_key),
   };
