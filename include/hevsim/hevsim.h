@@ -639,7 +639,7 @@ typedef struct hev_state {
   double equivalence_factor;/**< s(SoC) of eqs. 11-12 used in the step (hybrids) */
   double fc_eq_g_per_s;     /**< FC_eq of eq. 9 of the chosen candidate (hybrids) */
   int32_t supervisor_state; /**< enum hev_supervisor_state (fig. 6); HEV_SUPERVISOR_ICE for a conventional vehicle */
-  int32_t n_feasible;       /**< feasible candidates the optimiser chose from */
+  int32_t n_feasible;       /**< feasible candidates the optimiser chose from (exact in a trace, through the step callback, in hev_step() and in the state a run ends with; a run's other steps leave out candidates surely dearer than the choice uncounted) */
   int32_t n_candidates;     /**< candidates the optimiser evaluated (hybrids; retries of a deficit step included) */
   int32_t propulsion_mode;  /**< enum hev_propulsion_mode of the chosen operating point */
   int32_t reserved2;        /**< padding that keeps the next field 8-byte aligned; no meaning */

@@ -55,17 +55,6 @@ static void offer(pick *p, int32_t col, int32_t level, double cost, double ice_s
   p->ice_speed = ice_speed;
 }
 
-/* Cost and compare the candidates of the columns whose ICE state is
- * admitted (want = 1) or not (want = 0). Within a column the ICE speed is
- * the same for every candidate, so the column's best of each pass is the
- * first of least cost (at equal cost the higher gear, as better_key); only
- * it is offered to the pass: the same choice as offering every candidate
- * in turn, since better_key is a strict weak order. With a memo's step
- * (ms), a column an earlier run costed is replayed from its record (the
- * battery's answer computed now), another one costed and recorded; in an
- * outline (the columns without their machines: hev__hybrid_columns_at)
- * every column must have its record, else 0 (the caller lays the columns
- * out in full and searches again). Returns 1. */
 /* hev__control_admits with the column's ICE state, as the passes [0] and
  * [1] take it: within the ICE's power limits when it runs, and a battery
  * direction the supervisor allows (0 passes, NaN never). */
@@ -84,6 +73,17 @@ static hev__pick_rule rule_of(const hev__column *col, const hev__sup_decision *s
   return rule;
 }
 
+/* A candidate's cost as a bound (1), if it is in the first pass (admitted,
+ * feasible, within the torque reserve, of finite cost), else 0. */
+static int first_pass_bound(const hev__pick_rule *rule, int32_t feasible, int32_t preferred, double fuel_g_per_s,
+                            double battery_chem_W, double ice_power_W, double battery_power_W, hev__cost_bound *bound) {
+  double cost = fuel_g_per_s + rule->s_per_lhv * battery_chem_W; /* eqs. 9-10 */
+  if (!feasible || !preferred || !isfinite(cost) || !admits(rule, ice_power_W, battery_power_W)) return 0;
+  bound->s_per_lhv = rule->s_per_lhv;
+  bound->cost = cost;
+  return 1;
+}
+
 /* In a replay, the candidate an earlier run chose at this step, if it is in
  * the first pass now: its cost bounds the choice, since the first pass
  * then has a candidate and the choice is its least (docs/model/hybrid.md,
@@ -100,11 +100,8 @@ static int seed_bound(const hev__powertrain *pt, const hev__hybrid_step *hs, con
   hev__pick_rule rule = rule_of(col, sup, ice, s_per_lhv);
   hev__cand x;
   hev__hybrid_replay_level(pt, hs, col, rec, ms->chosen_level, &x);
-  double cost = x.fuel_g_per_s + s_per_lhv * x.battery_chem_W; /* eqs. 9-10 */
-  if (!x.feasible || !x.preferred || !isfinite(cost) || !admits(&rule, x.ice_power_W, x.battery_power_W)) return 0;
-  bound->s_per_lhv = s_per_lhv;
-  bound->cost = cost;
-  return 1;
+  return first_pass_bound(&rule, x.feasible, x.preferred, x.fuel_g_per_s, x.battery_chem_W, x.ice_power_W,
+                          x.battery_power_W, bound);
 }
 
 /* In a full layout, the candidate at prev (the last step's choice: its
@@ -119,13 +116,23 @@ static int seed_eval(const hev__powertrain *pt, const hev__hybrid_step *hs, cons
   hev__pick_rule rule = rule_of(col, sup, ice, s_per_lhv);
   hev__op op;
   hev__hybrid_eval(pt, hs, col, prev->level, &op); /* the bits the column's evaluation gives it */
-  double cost = op.fuel_g_per_s + s_per_lhv * op.battery_chem_W; /* eqs. 9-10 */
-  if (!op.feasible || !op.preferred || !isfinite(cost) || !admits(&rule, op.ice_power_W, op.battery_power_W)) return 0;
-  bound->s_per_lhv = s_per_lhv;
-  bound->cost = cost;
-  return 1;
+  return first_pass_bound(&rule, op.feasible, op.preferred, op.fuel_g_per_s, op.battery_chem_W, op.ice_power_W,
+                          op.battery_power_W, bound);
 }
 
+/* Cost and compare the candidates of the columns whose ICE state is
+ * admitted (want = 1) or not (want = 0). Within a column the ICE speed is
+ * the same for every candidate, so the column's best of each pass is the
+ * first of least cost (at equal cost the higher gear, as better_key); only
+ * it is offered to the pass: the same choice as offering every candidate
+ * in turn, since better_key is a strict weak order. With a memo's step
+ * (ms), a column an earlier run costed is replayed from its record (the
+ * battery's answer computed now), another one costed and recorded; in an
+ * outline (the columns without their machines: hev__hybrid_columns_at)
+ * every column must have its record, else 0 (the caller lays the columns
+ * out in full and searches again). bounded: a column is costed or replayed
+ * with a bound (hev__cost_bound): the seed's cost (NULL: none), then the
+ * first pass's best so far. Returns 1. */
 static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols, int32_t n_cols,
                  const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
                  const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms, int outline, int want,
@@ -248,9 +255,10 @@ int hev__optimise_choose(const hev__powertrain *pt, const hev__hybrid_step *hs, 
 int hev__optimise_columns(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols,
                           int32_t n_cols, const hev__sup_decision *sup, const hev__ice_decision *ice,
                           double s_per_lhv, const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms,
-                          hev__op *best, hev__search_stats *stats) {
+                          int bounded, const hev__choice *prev, hev__op *best, hev__search_stats *stats) {
   hev__choice ch;
-  int found = hev__optimise_choose(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, 0, 0, NULL, &ch, stats);
+  int found =
+      hev__optimise_choose(pt, hs, cols, n_cols, sup, ice, s_per_lhv, ws, memo, ms, 0, bounded, prev, &ch, stats);
   if (found <= 0) return 0;
   hev__hybrid_eval(pt, hs, &cols[ch.col], ch.level, best); /* the chosen one in full */
   best->admitted = ch.admitted;

@@ -30,7 +30,8 @@ typedef struct hev__search_stats {
  * candidate the supervisor (sup) and ICE manager (ice) admit is marked
  * admitted. The chosen candidate is evaluated again, in full, into *best.
  * ms (NULL: none) is the step's entry of a search's memo (control/memo.h):
- * its columns' records are replayed, the others costed and recorded.
+ * its columns' records are replayed, the others costed and recorded;
+ * bounded and prev as hev__optimise_choose's (the same choice).
  * Returns 1 if one was chosen, 0 if none is feasible. */
 struct hev__memo;
 struct hev__memo_step;
@@ -56,7 +57,8 @@ int hev__optimise_choose(const hev__powertrain *pt, const hev__hybrid_step *hs, 
 int hev__optimise_columns(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols,
                           int32_t n_cols, const hev__sup_decision *sup, const hev__ice_decision *ice,
                           double s_per_lhv, const hev__cand_soa *ws, struct hev__memo *memo,
-                          struct hev__memo_step *ms, hev__op *best, hev__search_stats *stats);
+                          struct hev__memo_step *ms, int bounded, const struct hev__choice *prev, hev__op *best,
+                          hev__search_stats *stats);
 
 /* One column's best candidate of each pass ([0] admitted and within the
  * torque reserve, [1] admitted, [2] feasible): level -1 if none; the first

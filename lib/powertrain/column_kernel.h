@@ -485,13 +485,20 @@ HOT int32_t FN(n_slots)(hk_shape sh) {
 }
 
 /* Slot s of the plan: its machine's eq. 1 and limits. */
+/* The mechanical power slot s's machine takes: at its shaft, or at the
+ * machine for the planetary one (slot 0 of a split), whose torque the plan
+ * fixes. Its electric power is at least that (eq. 1, efficiencies <= 1). */
+HOT V FN(slot_power)(const hev__column *c, hk_shape sh, int32_t s, const FN(hk_plan) *restrict pl) {
+  return sh.kind == HEV__COL_SPLIT && s == 0 ? c->pla_row.w * pl->t_pla : pl->given[s];
+}
+
 HOT void FN(slot)(const hev__powertrain *pt, const hev__column *c, hk_shape sh, int32_t s,
                   const FN(hk_plan) *restrict pl, FN(hk_cand) *restrict r OPARG) {
   if (sh.kind == HEV__COL_SERIES) {
     FN(em_set)(pt, c->gen[s], pl->given[s], r OPPASS);
   } else if (sh.kind == HEV__COL_SPLIT) {
     if (s == 0)
-      FN(em_put)(pt, HEV_EM_P2_PLA, &c->pla_row, pl->t_pla, c->pla_row.w * pl->t_pla, r OPPASS);
+      FN(em_put)(pt, HEV_EM_P2_PLA, &c->pla_row, pl->t_pla, FN(slot_power)(c, sh, 0, pl), r OPPASS);
     else
       FN(em_set)(pt, c->out[s - 1], pl->given[s], r OPPASS);
   } else {

@@ -122,9 +122,7 @@ HOT void planned_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const 
       if (!hev__any(r->feasible)) continue; /* its plan may be unset */
       hev__vd p = r->sum_el_W + fixed_v, mag = hev__abs(r->sum_el_W) + fixed_abs;
       for (int32_t k = 0; k < slots; k++) {
-        /* what slot k's machine takes at its shaft (at the machine, for the
-         * planetary one): its electric power is at least that */
-        hev__vd g = sh.kind == HEV__COL_SPLIT && k == 0 ? c->pla_row.w * w[b].plan.t_pla : w[b].plan.given[k];
+        hev__vd g = slot_power_v(c, sh, k, &w[b].plan); /* its electric power is at least that */
         p = p + g;
         mag = mag + hev__abs(g);
       }

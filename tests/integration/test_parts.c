@@ -117,7 +117,7 @@ static void parts_taken_again_are_the_parts_built(void **state) {
     hev_vehicle_destroy(fresh);
     hev_spec_destroy(s);
   }
-  hev__vehicle_free_parts(&(hev__alloc){0}, parts); /* empty: nothing to free */
+  assert_int_equal(parts->n_ice + parts->n_em, 0); /* every part was taken: nothing left to free */
   free(parts);
   hev_cycle_destroy(c);
   hev_context_destroy(ctx);

@@ -7,7 +7,8 @@
  * every hybrid preset over demands that cover driving, braking, rest, the
  * machines' and the battery's limits. And the search must choose what a
  * brute-force scan over the fully evaluated candidates chooses
- * (hev__optimise, the array form). Both searches: in the processor's lanes
+ * (hev__optimise, the array form), with the bound of a run whose feasible
+ * counts nobody reads (hev__cost_bound) and without. Both searches: in the processor's lanes
  * (AVX2 where built and present) and scalar. */
 #include <math.h>
 #include <setjmp.h>
@@ -126,7 +127,7 @@ static void search_equals_full_evaluation_in(int32_t lanes) {
           checked += all;
           /* the search's choice = the brute-force choice over the full
            * evaluations, under every mix of what the supervisor and the ICE
-           * manager admit */
+           * manager admit, with the bound and without */
           for (int mix = 0; mix < 4; mix++) {
             hev__sup_decision sup;
             hev__ice_decision ice;
@@ -142,21 +143,29 @@ static void search_equals_full_evaluation_in(int32_t lanes) {
               f.ops[a].admitted = hev__control_admits(&sup, &ice, f.ops[a].ice_on, f.ops[a].ice_power_W,
                                                       f.ops[a].battery_power_W);
             double s_per_lhv = 2.5 / v->pt.ice.lhv_J_per_g;
-            hev__op best;
-            hev__search_stats st;
-            int found = hev__optimise_columns(&v->pt, v->hstep, v->cols, n_cols, &sup, &ice, s_per_lhv, &v->cand,
-                                              NULL, NULL, &best, &st);
             int32_t brute = hev__optimise(f.ops, all, s_per_lhv);
-            assert_true(st.candidates <= all);
-            if (mix == 0) assert_int_equal(st.candidates, all);
-            assert_int_equal(found, brute >= 0);
-            if (found) {
-              chose++;
-              assert_memory_equal(&best.fuel_g_per_s, &f.ops[brute].fuel_g_per_s, sizeof(double));
-              assert_memory_equal(&best.battery_chem_W, &f.ops[brute].battery_chem_W, sizeof(double));
-              assert_int_equal(best.gear, f.ops[brute].gear);
-              assert_int_equal(best.mode, f.ops[brute].mode);
-              assert_int_equal(best.admitted, f.ops[brute].admitted);
+            /* unbounded, then bounded (hev__cost_bound) from a first guess
+             * that moves over the columns and levels: in the first pass, out
+             * of it, or none */
+            for (int bounded = 0; bounded < 2; bounded++) {
+              hev__choice prev = {(int32_t)((i + j + k + (size_t)mix) % (size_t)(n_cols + 1)) - 1,
+                                  (int32_t)(i * 7 + j * 3 + k), 0};
+              if (prev.col >= 0) prev.level %= v->cols[prev.col].n_levels;
+              hev__op best;
+              hev__search_stats st;
+              int found = hev__optimise_columns(&v->pt, v->hstep, v->cols, n_cols, &sup, &ice, s_per_lhv, &v->cand,
+                                                NULL, NULL, bounded, &prev, &best, &st);
+              assert_true(st.candidates <= all);
+              if (mix == 0) assert_int_equal(st.candidates, all);
+              assert_int_equal(found, brute >= 0);
+              if (found) {
+                chose++;
+                assert_memory_equal(&best.fuel_g_per_s, &f.ops[brute].fuel_g_per_s, sizeof(double));
+                assert_memory_equal(&best.battery_chem_W, &f.ops[brute].battery_chem_W, sizeof(double));
+                assert_int_equal(best.gear, f.ops[brute].gear);
+                assert_int_equal(best.mode, f.ops[brute].mode);
+                assert_int_equal(best.admitted, f.ops[brute].admitted);
+              }
             }
           }
         }
