@@ -223,35 +223,112 @@ static int32_t column_dead(const hev__hybrid_step *hs, const hev__column *c) {
  * without their nodes. */
 static int32_t gen_count(const int32_t j_ch[HEV_EM_COUNT]) { return (j_ch[HEV_EM_P1] != 0) + (j_ch[HEV_EM_P0] != 0); }
 
+/* The series drive's traction parts of mode, one per gear (none, or each
+ * of a P2 machine's), at hs->traction[first ...]: they do not depend on the
+ * ICE, and every series column's candidates take theirs (eval_1, plan_v).
+ * Returns how many. count_only: only that. */
+static int32_t traction_parts(const hev__powertrain *pt, hev__hybrid_step *hs, int32_t mode, int32_t first,
+                              int count_only) {
+  const hev__availability *a = &pt->avail[mode];
+  int32_t gears = a->j_prop[HEV_EM_P2] ? pt->gb.n_gears : 0, k = first;
+  if (count_only) return gears > 0 ? gears : 1;
+  for (int32_t g = gears > 0 ? 1 : 0; g <= gears; g++) {
+    hev__column tc;
+    traction_nodes(pt, hs, a, g, &tc);
+    hev__op *op = &hs->traction[k];
+    hev__cand *r = &hs->trac_cand[k++];
+    hk_cand_1 t;
+    cand_init_1(&t, &tc);
+    op_init(op, mode);
+    traction_1(pt, hs, &tc, 1.0, &t, op);
+    memset(r, 0, sizeof *r); /* what a series candidate takes from its traction part */
+    r->feasible = t.feasible != 0;
+    r->gear = t.gear;
+    r->sum_el_W = t.sum_el_W;
+  }
+  hs->traction_ready = 1; /* one series mode a layout (hev__layout_modes) */
+  return k - first;
+}
+
+/* Column c of the step's outline in full: what depends on its speeds (the
+ * ICE's map row and full load, its machines' nodes, a split's planetary
+ * machine), from the outline's kind, mode, gear and speeds alone. */
+static void deepen(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column *c) {
+  const hev__ice *ice = &pt->ice;
+  const hev__availability *a = &pt->avail[c->mode];
+  switch (c->kind) {
+  case HEV__COL_IDLE: {
+    int32_t j_gen[HEV_EM_COUNT] = {0};
+    j_gen[HEV_EM_P1] = pt->layout.has_em[HEV_EM_P1];
+    j_gen[HEV_EM_P0] = pt->layout.has_em[HEV_EM_P0];
+    ice_at(pt, ice->idle_speed_radps, c);
+    gen_nodes(pt, hs, j_gen, c->w_ice, c);
+    c->p_gen_max = 0.0;
+    for (int32_t i = 0; i < c->n_gen; i++) c->p_gen_max += c->gen[i]->cap_gen;
+    break;
+  }
+  case HEV__COL_ELECTRIC:
+    traction_nodes(pt, hs, a, c->gear, c);
+    spin_nodes(pt, hs, a, c);
+    break;
+  case HEV__COL_PARALLEL:
+  case HEV__COL_OVERRUN:
+    ice_at(pt, c->w_ice, c);
+    c->slip_factor = c->w_in / c->w_ice;
+    par_nodes(pt, hs, a, c->w_in, c->w_ice, c);
+    if (c->kind == HEV__COL_OVERRUN) c->p_drag = hev__ice_drag_torque(ice, c->w_in) * c->w_in;
+    break;
+  case HEV__COL_SERIES:
+    if (!hs->traction_ready) traction_parts(pt, hs, c->mode, c->first_traction, 0);
+    ice_at(pt, c->w_ice, c);
+    gen_nodes(pt, hs, a->j_ch, c->w_ice, c);
+    break;
+  case HEV__COL_SPLIT:
+    ice_at(pt, c->w_ice, c);
+    par_nodes(pt, hs, a, 0.0, 0.0, c); /* the output machines on the ring and the wheels */
+    /* eq. 6: the planetary machine's speed is fixed by the ICE's and the ring's */
+    hev__em_row_at(&pt->em[HEV_EM_P2_PLA],
+                   pt->planetary.sun_reduction * hev__pla_sun_speed(&pt->planetary, c->w_ice, hs->w_fd), &c->pla_row);
+    c->pla_k = hev__pla_machine_torque(&pt->planetary, 1.0); /* eq. 5 is linear in the ICE torque */
+    c->ring_k = hev__pla_output_torque(&pt->planetary, 1.0) * hs->w_fd;
+    break;
+  default: break; /* at rest with the ICE stopped: nothing turns */
+  }
+  c->outline = 0;
+  c->dead = column_dead(hs, c);
+}
+
 int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, double soc, double dt,
                                double ice_fuel_factor, hev__hybrid_step *hs, hev__column *cols, int32_t deep) {
-  int32_t n = 0;
-  const hev__ice *ice = &pt->ice;
-  /* DEEP(c): column c gets its machines and ICE row (the outline gives
-   * every column its kind, levels, speeds and ICE state only) */
-#define DEEP(c) (deep == HEV__LAYOUT_FULL || (c) - cols == deep)
   if (deep >= 0) {
     /* one column after the step's outline: its shared part is in hs already */
-    assert(memcmp(&hs->demand, d, sizeof *d) == 0);
-  } else {
-    hs->demand = *d;
-    hs->w_wheel = d->speed_mps / pt->wheel_radius_m;
-    hs->w_fd = hs->w_wheel * pt->fd.ratio;
-    hs->p_dis_max_W = hev__battery_max_discharge_power(&pt->battery, soc, dt);
-    hs->p_chg_max_W = hev__battery_max_charge_power(&pt->battery, soc, dt);
-    hs->p_dis_lim_W = hs->p_dis_max_W * (1.0 + TOL) + TOL; /* with the tolerance: once a step, not a candidate */
-    hs->p_chg_lim_W = hs->p_chg_max_W * (1.0 + TOL) + TOL;
-    hev__battery_point_at(&pt->battery, soc, &hs->battery);
-    hs->dcdc_hv_W = hev__eps_dcdc_hv_power(&pt->eps, pt->eps.lv_load_W);
-    hs->dcdc_loss_W = hev__eps_dcdc_loss(&pt->eps);
-    /* demand at the final-drive and gearbox inputs if only those drive */
-    hs->p_fd_in_W = hev__engine_side_power(d->power_W, pt->fd.efficiency);
-    for (int32_t g = 0; g < pt->gb.n_gears; g++)
-      hs->p_gb_in_W[g] = hev__engine_side_power(hs->p_fd_in_W, pt->gb.efficiency);
+    assert(memcmp(&hs->demand, d, sizeof *d) == 0 && deep < hs->n_cols);
+    deepen(pt, hs, &cols[deep]);
+    return hs->n_cols;
   }
+  int32_t n = 0;
+  const hev__ice *ice = &pt->ice;
+  int full = deep == HEV__LAYOUT_FULL;
+  hs->demand = *d;
+  hs->w_wheel = d->speed_mps / pt->wheel_radius_m;
+  hs->w_fd = hs->w_wheel * pt->fd.ratio;
+  hs->p_dis_max_W = hev__battery_max_discharge_power(&pt->battery, soc, dt);
+  hs->p_chg_max_W = hev__battery_max_charge_power(&pt->battery, soc, dt);
+  hs->p_dis_lim_W = hs->p_dis_max_W * (1.0 + TOL) + TOL; /* with the tolerance: once a step, not a candidate */
+  hs->p_chg_lim_W = hs->p_chg_max_W * (1.0 + TOL) + TOL;
+  hev__battery_point_at(&pt->battery, soc, &hs->battery);
+  hs->dcdc_hv_W = hev__eps_dcdc_hv_power(&pt->eps, pt->eps.lv_load_W);
+  hs->dcdc_loss_W = hev__eps_dcdc_loss(&pt->eps);
+  /* demand at the final-drive and gearbox inputs if only those drive */
+  hs->p_fd_in_W = hev__engine_side_power(d->power_W, pt->fd.efficiency);
+  for (int32_t g = 0; g < pt->gb.n_gears; g++)
+    hs->p_gb_in_W[g] = hev__engine_side_power(hs->p_fd_in_W, pt->gb.efficiency);
   hs->n_traction = 0;
+  hs->traction_ready = 0;
   hs->n_nodes = 0;
   for (int32_t p = 0; p < HEV_EM_COUNT; p++) hs->node_first[p] = -1;
+  /* The outline: every column's kind, mode, gear, speeds, levels and ICE
+   * state; deepen() adds the rest (full: to every column). */
   int moving = d->speed_mps > 0.0;
   /* At rest: stop-start, or idling with the clutch open while the machines
    * on the ICE shaft charge; series and split modes below can also charge
@@ -264,14 +341,8 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
     int32_t j_gen[HEV_EM_COUNT] = {0};
     j_gen[HEV_EM_P1] = pt->layout.has_em[HEV_EM_P1];
     j_gen[HEV_EM_P0] = pt->layout.has_em[HEV_EM_P0];
-    if (DEEP(c)) {
-      ice_at(pt, ice->idle_speed_radps, c);
-      gen_nodes(pt, hs, j_gen, c->w_ice, c);
-      for (int32_t i = 0; i < c->n_gen; i++) c->p_gen_max += c->gen[i]->cap_gen;
-    } else {
-      c->w_ice = ice->idle_speed_radps;
-      c->n_gen = gen_count(j_gen);
-    }
+    c->w_ice = ice->idle_speed_radps;
+    c->n_gen = gen_count(j_gen);
     c->n_levels = c->n_gen > 0 ? HEV__HYBRID_REGEN_LEVELS : 1;
   }
   for (int32_t mi = 0; mi < pt->layout.n_modes; mi++) {
@@ -282,10 +353,6 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
       int32_t gears = a->j_prop[HEV_EM_P2] ? pt->gb.n_gears : 0;
       for (int32_t g = gears > 0 ? 1 : 0; g <= gears; g++) {
         hev__column *c = column(cols, &n, HEV__COL_ELECTRIC, mode);
-        if (DEEP(c)) {
-          traction_nodes(pt, hs, a, g, c);
-          spin_nodes(pt, hs, a, c);
-        }
         c->gear = g;
         c->n_levels = d->power_W < 0.0 ? HEV__HYBRID_REGEN_LEVELS : 1;
       }
@@ -301,14 +368,7 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
         c->gear = g + 1;
         c->w_in = w_in;
         c->slip = g == 0 && w_in < pt->launch_radps;
-        double w_ice = c->slip ? pt->launch_radps : w_in;
-        if (DEEP(c)) {
-          ice_at(pt, w_ice, c);
-          c->slip_factor = w_in / c->w_ice;
-          par_nodes(pt, hs, a, w_in, c->w_ice, c);
-        } else {
-          c->w_ice = w_ice;
-        }
+        c->w_ice = c->slip ? pt->launch_radps : w_in;
         if (d->power_W >= 0.0) {
           c->n_levels = pt->n_ice_power;
         } else {
@@ -316,7 +376,6 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
            * fuel cut off; the machines regenerate at some levels, the brakes
            * take the rest. */
           c->fuel_cut_ok = w_in >= pt->cutoff_radps && g > 0;
-          if (DEEP(c)) c->p_drag = hev__ice_drag_torque(ice, w_in) * w_in;
           c->n_levels = HEV__HYBRID_REGEN_LEVELS * (c->fuel_cut_ok ? 2 : 1);
         }
       }
@@ -325,65 +384,32 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
     /* series and split: the ICE speed is free (idle .. rated) */
     int32_t first_trac = hs->n_traction;
     if (mode == HEV__PM_SERIES) {
-      /* The traction part does not depend on the ICE: one per gear (not
-       * needed by an outline). */
-      int32_t gears = a->j_prop[HEV_EM_P2] ? pt->gb.n_gears : 0;
-      for (int32_t g = gears > 0 ? 1 : 0; g <= gears; g++) {
-        if (deep == HEV__LAYOUT_OUTLINE) {
-          hs->n_traction++;
-          continue;
-        }
-        hev__column tc;
-        traction_nodes(pt, hs, a, g, &tc);
-        hev__op *op = &hs->traction[hs->n_traction];
-        hev__cand *r = &hs->trac_cand[hs->n_traction++];
-        hk_cand_1 t;
-        cand_init_1(&t, &tc);
-        op_init(op, mode);
-        traction_1(pt, hs, &tc, 1.0, &t, op);
-        memset(r, 0, sizeof *r); /* what a series candidate takes from its traction part */
-        r->feasible = t.feasible != 0;
-        r->gear = t.gear;
-        r->sum_el_W = t.sum_el_W;
-      }
+      /* The traction part does not depend on the ICE: one per gear,
+       * computed with the columns in full, or by the first series column
+       * deepened after an outline. */
+      hs->n_traction += traction_parts(pt, hs, mode, first_trac, !full);
     }
     for (int32_t i = 0; i < pt->n_ice_speed; i++) {
       hev__column *c = column(cols, &n, mode == HEV__PM_SERIES ? HEV__COL_SERIES : HEV__COL_SPLIT, mode);
-      double w_ice =
+      c->w_ice =
           ice->idle_speed_radps + (ice->rated_speed_radps - ice->idle_speed_radps) * (double)i / (double)(pt->n_ice_speed - 1);
-      int deep_c = DEEP(c);
-      if (deep_c)
-        ice_at(pt, w_ice, c);
-      else
-        c->w_ice = w_ice;
       if (mode == HEV__PM_SERIES) {
-        if (deep_c)
-          gen_nodes(pt, hs, a->j_ch, c->w_ice, c);
-        else
-          c->n_gen = gen_count(a->j_ch);
+        c->n_gen = gen_count(a->j_ch);
         c->first_traction = first_trac;
         c->n_tractions = hs->n_traction - first_trac;
         c->n_levels = pt->n_ice_power * c->n_tractions;
       } else {
-        if (deep_c) {
-          par_nodes(pt, hs, a, 0.0, 0.0, c); /* the output machines on the ring and the wheels */
-          /* eq. 6: the planetary machine's speed is fixed by the ICE's and the ring's */
-          hev__em_row_at(&pt->em[HEV_EM_P2_PLA],
-                         pt->planetary.sun_reduction * hev__pla_sun_speed(&pt->planetary, c->w_ice, hs->w_fd),
-                         &c->pla_row);
-          c->pla_k = hev__pla_machine_torque(&pt->planetary, 1.0); /* eq. 5 is linear in the ICE torque */
-          c->ring_k = hev__pla_output_torque(&pt->planetary, 1.0) * hs->w_fd;
-        }
         c->n_levels = pt->n_ice_power;
       }
     }
   }
+  hs->n_cols = n;
   for (int32_t i = 0; i < n; i++) {
-    cols[i].outline = !DEEP(&cols[i]);
-    cols[i].dead = cols[i].outline ? 0 : column_dead(hs, &cols[i]); /* an outline's: from the step's memo */
+    cols[i].outline = 1;
+    cols[i].dead = 0; /* an outline's: from the step's memo */
     cols[i].fuel_factor = ice_fuel_factor;
+    if (full) deepen(pt, hs, &cols[i]);
   }
-#undef DEEP
   return n;
 }
 

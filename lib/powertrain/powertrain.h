@@ -230,7 +230,8 @@ typedef struct hev__hybrid_step {
   double dcdc_hv_W, dcdc_loss_W;       /* eq. A6 for the LV load */
   double p_fd_in_W;                    /* the demand at the final-drive input */
   double p_gb_in_W[HEV__MAX_GEARS];    /* and at the gearbox input, per gear */
-  int32_t n_traction;
+  int32_t n_cols;                      /* the step's columns (hev__hybrid_columns_at) */
+  int32_t n_traction, traction_ready;  /* traction_ready: the parts below computed (an outline counts them only) */
   hev__op traction[HEV__MAX_GEARS + 1]; /* series: the traction part of each gear */
   hev__cand trac_cand[HEV__MAX_GEARS + 1];
   /* the distinct machine nodes of the step's columns, which point to them:
@@ -304,8 +305,8 @@ static inline int hev__replay_beyond(const hev__cost_bound *bound, double fuel, 
 int32_t hev__hybrid_columns(const hev__powertrain *pt, const hev__demand *d, double soc, double dt_s,
                             double ice_fuel_factor, hev__hybrid_step *hs, hev__column *cols);
 /* The same columns (the same order and count) in part: deep is
- * HEV__LAYOUT_FULL (hev__hybrid_columns), a column's index (that column in
- * full, the others in outline), or HEV__LAYOUT_OUTLINE (every column in
+ * HEV__LAYOUT_FULL (hev__hybrid_columns), a column's index (that column
+ * made full, the others left as they are), or HEV__LAYOUT_OUTLINE (every column in
  * outline: kind, mode, gear, levels, ICE state and speed, fuel factor, the
  * series traction parts counted, dead = 0; no machine nodes, no ICE row,
  * nothing a candidate could be costed with). The step's shared part (hs:
