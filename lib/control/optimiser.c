@@ -162,8 +162,10 @@ static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const he
       st->replayed++;
       if (!hev__hybrid_replay_column(pt, hs, col, rec, bound, ws)) continue; /* nothing feasible to pick */
     } else {
-      hev__hybrid_eval_column(pt, hs, col, rec ? NULL : bound, ws); /* a column recorded is costed in full */
+      /* a column recorded is costed in full */
+      int any = hev__hybrid_eval_column(pt, hs, col, rec ? NULL : bound, ws);
       if (rec) hev__memo_keep(memo, ms, c, col->n_levels, 0, ws);
+      if (!any) continue; /* nothing feasible to pick */
     }
     /* Pass k's best so far: an infinite cost is none (every cost offered
      * is finite, so the first candidate of a pass is taken). */

@@ -108,8 +108,8 @@ size_t LANE_ENTRY(hev__hybrid_lane_bytes)(const hev__powertrain *pt) {
  * lanes are all infeasible already skips the later stages: feasibility only
  * goes down, and the optimiser reads nothing else of an infeasible
  * candidate. */
-HOT void planned_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, hk_shape sh,
-                   const hev__cost_bound *bound, const hev__cand_soa *out) {
+HOT int planned_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, hk_shape sh,
+                  const hev__cost_bound *bound, const hev__cand_soa *out) {
   lane_block *w = (lane_block *)(((uintptr_t)out->lanes + 63) & ~(uintptr_t)63);
   int32_t nb = (c->n_levels + LANES - 1) / LANES, slots = n_slots_v(sh);
   for (int32_t b = 0; b < nb; b++) plan_v(pt, hs, c, sh, b * LANES, &w[b].plan, &w[b].r, out->gear + b * LANES);
@@ -133,14 +133,18 @@ HOT void planned_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const 
   for (int32_t s = 0; s < slots; s++)
     for (int32_t b = 0; b < nb; b++)
       if (hev__any(w[b].r.feasible)) slot_v(pt, c, sh, s, &w[b].plan, &w[b].r);
+  hev__vm any = hev__false();
   for (int32_t b = 0; b < nb; b++) {
     hev__vm mech_f = w[b].r.feasible, mech_p = w[b].r.preferred;
     if (hev__any(mech_f)) {
       bus_v(pt, hs, &w[b].r);
       battery_v(pt, hs, &w[b].r);
+      /* the lanes past the column's end are never read: not counted */
+      any = hev__or(any, hev__and(w[b].r.feasible, hev__lt(hev__iota(b * LANES), hev__splat((double)c->n_levels))));
     }
     put_v(&w[b].r, mech_f, mech_p, b * LANES, out);
   }
+  return hev__any(any);
 }
 
 /* planned_v compiled for the shapes of common layouts, with the shape's
@@ -148,10 +152,8 @@ HOT void planned_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const 
  * bits); any other shape runs the general instance. */
 #define SHAPE(K, N_IN, P2, N_P3, N_OUT, N_GEN, UNIT)                                                              \
   if (sh.kind == (K) && sh.n_in == (N_IN) && sh.p2 == (P2) && sh.n_p3 == (N_P3) && sh.n_out == (N_OUT) &&          \
-      sh.n_gen == (N_GEN) && sh.unit_slip == (UNIT)) {                                                              \
-    planned_v(pt, hs, c, (hk_shape){(K), (N_IN), (P2), (N_P3), (N_OUT), (N_GEN), (UNIT)}, bound, out);            \
-    return 1;                                                                                                        \
-  }
+      sh.n_gen == (N_GEN) && sh.unit_slip == (UNIT))                                                                \
+    return 1 + planned_v(pt, hs, c, (hk_shape){(K), (N_IN), (P2), (N_P3), (N_OUT), (N_GEN), (UNIT)}, bound, out);
 
 int LANE_ENTRY(hev__hybrid_eval_column)(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
                                         const hev__cost_bound *bound, const hev__cand_soa *out) {
@@ -159,8 +161,7 @@ int LANE_ENTRY(hev__hybrid_eval_column)(const hev__powertrain *pt, const hev__hy
   if (hev__planned(kind) && n >= 2) {
     hk_shape sh = hev__shape_of(c, kind);
     SHAPE_LIST
-    planned_v(pt, hs, c, sh, bound, out);
-    return 1;
+    return 1 + planned_v(pt, hs, c, sh, bound, out);
   }
   if (kind == HEV__COL_ELECTRIC && n >= 2) { /* braking: the regeneration levels */
     for (int32_t l = 0; l < n; l += LANES) {
@@ -174,7 +175,7 @@ int LANE_ENTRY(hev__hybrid_eval_column)(const hev__powertrain *pt, const hev__hy
       put_v(&r, mech_f, mech_p, l, out);
       for (int k = 0; k < LANES; k++) out->gear[l + k] = c->gear;
     }
-    return 1;
+    return 2; /* not counted: a braking column has a feasible candidate nearly always */
   }
   return 0; /* one candidate, or at rest: the scalar code */
 }

@@ -541,16 +541,17 @@ size_t hev__hybrid_lane_bytes(const hev__powertrain *pt) {
     }                                           \
     break
 
-void hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
-                             const hev__cost_bound *bound, const hev__cand_soa *out) {
+int hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                            const hev__cost_bound *bound, const hev__cand_soa *out) {
   int32_t n = c->n_levels, kind = c->kind;
   assert(!c->outline); /* an outline has no machines to cost */
   if (c->dead) { /* every candidate infeasible, known from the column (column_dead) */
     for (int32_t l = 0; l < n; l++) out->feasible[l] = out->preferred[l] = out->mech[l] = 0;
-    return;
+    return 0;
   }
 #if HEVSIM_HAVE_AVX2
-  if (pt->lanes == 4 && out->lanes && hev__hybrid_eval_column_avx2(pt, hs, c, bound, out)) return;
+  int lanes = pt->lanes == 4 && out->lanes ? hev__hybrid_eval_column_avx2(pt, hs, c, bound, out) : 0;
+  if (lanes) return lanes - 1;
 #endif
   (void)bound; /* the scalar code costs every candidate */
   switch (kind) {
@@ -563,7 +564,7 @@ void hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *
     SCALAR_LOOP(HEV__COL_SPLIT);
   default:
     for (int32_t l = 0; l < n; l++) out->feasible[l] = out->preferred[l] = out->mech[l] = 0;
-    return;
+    return 0;
   }
   /* The battery for the whole column in a loop of its own: its square root
    * and division then overlap from one candidate to the next. */
@@ -581,6 +582,7 @@ void hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *
     out->feasible[l] = r.feasible != 0;
     out->preferred[l] = r.preferred != 0;
   }
+  return 1; /* not counted: the scalar search is the fallback, not the fast path */
 }
 
 void hev__hybrid_replay_level(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,

@@ -269,7 +269,7 @@ typedef struct hev__cost_bound {
   double cost;
 } hev__cost_bound;
 /* column_avx2.c: the workspace, and the column in lanes (0 if the column is
- * left to the scalar code). */
+ * left to the scalar code; else 1 + hev__hybrid_eval_column's answer). */
 size_t hev__hybrid_lane_bytes_avx2(const hev__powertrain *pt);
 int hev__hybrid_eval_column_avx2(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
                                  const hev__cost_bound *bound, const hev__cand_soa *out);
@@ -348,8 +348,9 @@ void hev__hybrid_eval_replay(const hev__powertrain *pt, const hev__hybrid_step *
  * (NULL: none): in lanes, a planned column's candidate whose cost with
  * lossless machines is surely above it is left out after the power
  * distribution, before the machines' maps and the battery
- * (hev__cost_bound). */
-void hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
-                             const hev__cost_bound *bound, const hev__cand_soa *out);
+ * (hev__cost_bound). Returns 0 if it knows that no candidate is feasible
+ * (the optimiser then reads nothing of out), else 1. */
+int hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                            const hev__cost_bound *bound, const hev__cand_soa *out);
 
 #endif /* HEV_POWERTRAIN_POWERTRAIN_H */
