@@ -364,12 +364,15 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
         double w_in = hs->w_fd * pt->gb.ratio[g];
         if (w_in > ice->max_speed_radps) continue;
         if (g > 0 && w_in < pt->shift_min_radps) continue;
-        hev__column *c = column(cols, &n, d->power_W >= 0.0 ? HEV__COL_PARALLEL : HEV__COL_OVERRUN, mode);
+        /* braking: overrun, unless nothing of that was feasible (then the
+         * ICE's power grid as in traction, the brakes taking the rest) */
+        int traction = d->power_W >= 0.0 || hs->braking_ice_power;
+        hev__column *c = column(cols, &n, traction ? HEV__COL_PARALLEL : HEV__COL_OVERRUN, mode);
         c->gear = g + 1;
         c->w_in = w_in;
         c->slip = g == 0 && w_in < pt->launch_radps;
         c->w_ice = c->slip ? pt->launch_radps : w_in;
-        if (d->power_W >= 0.0) {
+        if (traction) {
           c->n_levels = pt->n_ice_power;
         } else {
           /* Braking in gear: the ICE idles at zero power or is dragged with

@@ -231,6 +231,10 @@ typedef struct hev__hybrid_step {
   double p_fd_in_W;                    /* the demand at the final-drive input */
   double p_gb_in_W[HEV__MAX_GEARS];    /* and at the gearbox input, per gear */
   int32_t n_cols;                      /* the step's columns (hev__hybrid_columns_at) */
+  /* set by the caller: braking in gear laid out as traction is (the ICE's
+   * power grid, the brakes taking what the machines cannot absorb), the
+   * fallback when no braking candidate is feasible (docs/model/hybrid.md) */
+  int32_t braking_ice_power;
   int32_t n_traction, traction_ready;  /* traction_ready: the parts below computed (an outline counts them only) */
   hev__op traction[HEV__MAX_GEARS + 1]; /* series: the traction part of each gear */
   hev__cand trac_cand[HEV__MAX_GEARS + 1];

@@ -197,7 +197,8 @@ static int choose(struct hev_vehicle *v, const hev__demand *d, const hev__sup_de
   double cold = hev__ice_cold_fuel_factor(&pt->thermal, v->ice_state.temperature_C); /* the step's start */
   double s_per_lhv = s / pt->ice.lhv_J_per_g;
   int found = -1;
-  if (v->memo_on && hev__memo_seen(v->memo, v->memo_step, d)) {
+  int memo = v->memo_on && !v->hstep->braking_ice_power; /* a fallback's columns are not the step's records */
+  if (memo && hev__memo_seen(v->memo, v->memo_step, d)) {
     /* A step an earlier run of a charge-sustaining search costed: the
      * columns in outline, their records replayed, and only the chosen
      * column laid out in full for its evaluation (the same bits as the
@@ -227,7 +228,7 @@ static int choose(struct hev_vehicle *v, const hev__demand *d, const hev__sup_de
   if (found < 0) { /* the columns in full; in a search, those not recorded yet are recorded */
     stats.candidates = stats.feasible = stats.replayed = 0;
     int32_t n = hev__hybrid_columns(pt, d, soc, dt, cold, v->hstep, v->cols);
-    hev__memo_step *ms = v->memo_on ? hev__memo_step_at(v->memo, v->memo_step, d, v->hstep->dcdc_hv_W, n) : NULL;
+    hev__memo_step *ms = memo ? hev__memo_step_at(v->memo, v->memo_step, d, v->hstep->dcdc_hv_W, n) : NULL;
     hev__choice ch;
     found = hev__optimise_choose(pt, v->hstep, v->cols, n, sd, id, s_per_lhv, &v->cand, v->memo, ms, 0,
                                  v->memo_bounded, &v->last_choice, &ch, &stats);
@@ -280,6 +281,14 @@ static int hybrid_step(struct hev_vehicle *v, const hev__demand *d, double dt, d
      * parallel hybrid at standstill): warm up at the power it can take */
     id.power_min_W = -INFINITY;
     found = choose(v, d, &sd, &id, soc, dt, s, &v->hop, &evaluated, &n_feasible);
+  }
+  if (!found && d->power_W < 0.0 && d->speed_mps > 0.0 && hev__layout_has_mode(&pt->layout, HEV__PM_PARALLEL)) {
+    /* Braking, and nothing absorbs it: a battery that can neither give the
+     * bus its loads nor take more (at soc_min, say). In gear the ICE may
+     * then give power as in traction while the brakes take the rest. */
+    v->hstep->braking_ice_power = 1;
+    found = choose(v, d, &sd, &id, soc, dt, s, &v->hop, &evaluated, &n_feasible);
+    v->hstep->braking_ice_power = 0;
   }
   int deficit = 0;
   if (!found && d->power_W > 0.0) {

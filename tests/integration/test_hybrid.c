@@ -242,6 +242,62 @@ static void infeasible_requests_are_reported(void **state) {
   hev_context_destroy(ctx);
 }
 
+/* A parallel hybrid that starts at the bottom of its window: in light
+ * braking the machines cannot absorb enough for the bus's loads and the
+ * battery cannot give them, so the ICE gives power in gear while the brakes
+ * take the rest (the fallback of docs/model/hybrid.md); the run completes,
+ * the SoC never leaves the window and the audit balances. Before the
+ * fallback both stopped with "no operating point": the mild hybrid's plain
+ * run at step 622 of WLTC 3b, the full hybrid's charge-sustaining search
+ * (a run at a low s) at step 901. */
+static void braking_at_the_bottom_of_the_window(void **state) {
+  (void)state;
+  static const struct {
+    const char *preset;
+    int32_t cs, fallback; /* fallback: the final run needs it */
+  } cases[] = {{"parallel-mild-hatchback", 0, 1}, {"parallel-full-suv", 1, 0}};
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  hev_cycle *c = NULL;
+  assert_int_equal(hev_cycle_builtin(ctx, "wltc3b", &c), HEV_OK);
+  enum { N = 1800 };
+  hev_state *tr = calloc(N, sizeof *tr);
+  assert_non_null(tr);
+  for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
+    hev_spec *s;
+    assert_int_equal(hev_spec_from_preset(ctx, cases[i].preset, &s), HEV_OK);
+    double lo;
+    assert_int_equal(hev_spec_get(s, "battery.soc_min", &lo), HEV_OK);
+    assert_int_equal(hev_spec_set(s, "battery.initial_soc", lo), HEV_OK);
+    hev_vehicle *v = NULL;
+    if (hev_vehicle_create(ctx, s, &v)) fail_msg("%s", hev_last_error(ctx));
+    hev_summary sum;
+    memset(&sum, 0, sizeof sum);
+    sum.struct_size = sizeof sum;
+    tr[0].struct_size = sizeof tr[0];
+    hev_run_options o = HEV_RUN_OPTIONS_INIT;
+    o.trace = tr;
+    o.trace_capacity = N;
+    o.charge_sustaining = cases[i].cs;
+    if (hev_run(v, c, &o, &sum, NULL, NULL)) fail_msg("%s: %s", cases[i].preset, hev_vehicle_error(v));
+    int ice_gives_braking = 0;
+    for (int k = 0; k < N; k++) {
+      if (!(tr[k].soc >= lo - 1e-12))
+        fail_msg("%s: step %d: SoC %.17g below %.17g", cases[i].preset, k + 1, tr[k].soc, lo);
+      if (tr[k].wheel_power_W < 0.0 && tr[k].speed_mps > 0.0 && tr[k].ice_on && tr[k].ice_power_W > 0.0)
+        ice_gives_braking++;
+    }
+    if (cases[i].fallback && ice_gives_braking == 0) fail_msg("%s: the fallback was not taken", cases[i].preset);
+    assert_int_equal(sum.trace_deficit_steps, 0);
+    assert_true(fabs(sum.audit_residual_rel) < 1e-9);
+    hev_vehicle_destroy(v);
+    hev_spec_destroy(s);
+  }
+  free(tr);
+  hev_cycle_destroy(c);
+  hev_context_destroy(ctx);
+}
+
 /* A plug-in's charge-depleting run over WLTC 3b three times back to back:
  * from a full battery the vehicle drives electrically, starting its ICE only
  * when the power or the speed needs it, until the SoC comes down to the CS
@@ -479,6 +535,7 @@ int main(void) {
     cmocka_unit_test(no_allocation_and_eq8),
     cmocka_unit_test(modes_and_starts_follow_the_machines),
     cmocka_unit_test(infeasible_requests_are_reported),
+    cmocka_unit_test(braking_at_the_bottom_of_the_window),
     cmocka_unit_test(charge_depleting_run),
     cmocka_unit_test(callers_of_older_headers),
   };
