@@ -42,10 +42,11 @@ int hev__layout_init(hev__layout *l, int32_t arch, const int32_t has[HEV_EM_COUN
                      "%s.rated_power_kW: a machine on the planetary side needs architecture power_split", hev__em_key_prefix[HEV_EM_P2_PLA]);
   switch (arch) {
     case HEV__ARCH_CONVENTIONAL:
-      if (n > 0)
-        return hev__fail(err, HEV_ERR_INCONSISTENT,
-                         "architecture: a conventional vehicle has no electric machine, but em.*.rated_power_kW gives %d",
-                         (int)n);
+      for (int32_t p = 0; p < HEV_EM_COUNT; p++) /* the spec names the key and value first (hev__spec_layout) */
+        if (has[p])
+          return hev__fail(err, HEV_ERR_INCONSISTENT,
+                           "%s.rated_power_kW: a conventional vehicle has no electric machine (choose a hybrid "
+                           "architecture)", hev__em_key_prefix[p]);
       l->modes[l->n_modes++] = HEV__PM_PARALLEL;
       break;
     case HEV__ARCH_PARALLEL:

@@ -2,6 +2,7 @@
 #include "spec/params.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 int hev__spec_has_em(const struct hev_spec *s, int32_t pos) {
@@ -175,17 +176,25 @@ void hev__spec_planetary(const struct hev_spec *s, hev__planetary *p) {
 
 int hev__spec_layout(const struct hev_spec *s, hev__layout *l, hev__err *err) {
   int32_t has[HEV_EM_COUNT];
-  for (int32_t pos = 0; pos < HEV_EM_COUNT; pos++) has[pos] = hev__spec_has_em(s, pos);
-  return hev__layout_init(l, hev__spec_choice(s, HEV__K_ARCHITECTURE), has,
+  int32_t arch = hev__spec_choice(s, HEV__K_ARCHITECTURE);
+  for (int32_t pos = 0; pos < HEV_EM_COUNT; pos++) {
+    has[pos] = hev__spec_has_em(s, pos);
+    if (has[pos] && arch == HEV__ARCH_CONVENTIONAL) /* named here, where the key's value is known */
+      return hev__fail(err, HEV_ERR_INCONSISTENT,
+                       "%s: a conventional vehicle has no electric machine, got %.10g (choose a hybrid architecture)",
+                       hev__keys[HEV__EM_KEY(pos, POWER)].name, hev__spec_num(s, HEV__EM_KEY(pos, POWER)));
+  }
+  return hev__layout_init(l, arch, has,
                           hev__spec_choice(s, HEV__K_CLUTCH_DISCONNECT) == 0, err);
 }
 
-/* Keys of a component that is not there would be silently ignored: say so. */
-static int unused_keys(const struct hev_spec *s, int32_t first, int32_t count, const char *what, const char *key,
+/* Keys of a component that is not there would be silently ignored: say so,
+ * and why (`because`: what makes it absent, e.g. "battery.energy_kWh is 0"). */
+static int unused_keys(const struct hev_spec *s, int32_t first, int32_t count, const char *what, const char *because,
                        hev__err *err) {
   for (int32_t id = first; id < first + count; id++)
     if (s->slot[id].set)
-      return hev__fail(err, HEV_ERR_INCONSISTENT, "%s: given, but %s (%s is 0)", hev__keys[id].name, what, key);
+      return hev__fail(err, HEV_ERR_INCONSISTENT, "%s: given, but %s (%s)", hev__keys[id].name, what, because);
   return HEV_OK;
 }
 
@@ -206,7 +215,7 @@ static int thermal_valid(const struct hev_spec *s, hev__err *err) {
     return hev__fail(err, HEV_ERR_INCONSISTENT, "thermal.machines_node: node 2 is the traction battery, but the vehicle "
                      "has none (battery.energy_kWh is 0)");
   return unused_keys(s, HEV__K_BAT_HEATCAP, HEV__K_BAT_T0 - HEV__K_BAT_HEATCAP + 1,
-                     "the vehicle has no traction battery", "battery.energy_kWh", err);
+                     "the vehicle has no traction battery", "battery.energy_kWh is 0", err);
 }
 
 /* A derived default must obey its key's own rule as a given value would
@@ -225,14 +234,44 @@ static int derived_keys_in_range(const struct hev_spec *s, int32_t first, int32_
   return HEV_OK;
 }
 
+/* The controller's keys against each other and the battery's window: the
+ * ECMS clamp [s_min, s_max] holds s_const (eq. 12 would otherwise clamp it
+ * without a word), the SoC target is inside the window, and fig. 6's SoC
+ * thresholds are in order (soc_inf <= soc_min <= soc_max <= soc_sup; their
+ * derived defaults are). A derived value in a message says so. */
+static int control_valid(const struct hev_spec *s, hev__err *err) {
+#define VAL_OF(id) hev__spec_num(s, (id)), s->slot[id].set ? "" : ", derived"
+  double s_min = hev__spec_num(s, HEV__K_ECMS_SMIN), s_max = hev__spec_num(s, HEV__K_ECMS_SMAX);
+  if (!(s_min <= s_max))
+    return hev__fail(err, HEV_ERR_INCONSISTENT, "ecms.s_min: must not exceed ecms.s_max (%.10g), got %.10g", s_max,
+                     s_min);
+  double s0 = hev__spec_num(s, HEV__K_ECMS_S);
+  if (!(s0 >= s_min && s0 <= s_max))
+    return hev__fail(err, HEV_ERR_INCONSISTENT,
+                     "ecms.s_const: must be within [ecms.s_min, ecms.s_max] = [%.10g, %.10g], got %.10g%s", s_min, s_max,
+                     VAL_OF(HEV__K_ECMS_S));
+  double lo = hev__spec_num(s, HEV__K_BAT_SOC_MIN), hi = hev__spec_num(s, HEV__K_BAT_SOC_MAX);
+  double target = hev__spec_num(s, HEV__K_ECMS_SOC_TARGET);
+  if (!(target >= lo && target <= hi))
+    return hev__fail(err, HEV_ERR_INCONSISTENT,
+                     "ecms.soc_target: must be within [battery.soc_min, battery.soc_max] = [%.10g, %.10g], got %.10g%s",
+                     lo, hi, VAL_OF(HEV__K_ECMS_SOC_TARGET));
+  for (int32_t id = HEV__K_SUP_SOC_INF; id < HEV__K_SUP_SOC_SUP; id++)
+    if (!(hev__spec_num(s, id) <= hev__spec_num(s, id + 1)))
+      return hev__fail(err, HEV_ERR_INCONSISTENT, "%s: must not exceed %s (%.10g%s), got %.10g%s", hev__keys[id].name,
+                       hev__keys[id + 1].name, VAL_OF(id + 1), VAL_OF(id));
+#undef VAL_OF
+  return HEV_OK;
+}
+
 int hev__spec_validate_components(const struct hev_spec *s, hev__err *err) {
   int st;
   hev__layout layout;
   if ((st = hev__spec_layout(s, &layout, err))) return st;
   int32_t arch = hev__spec_choice(s, HEV__K_ARCHITECTURE);
   if (arch != HEV__ARCH_POWER_SPLIT &&
-      (st = unused_keys(s, HEV__K_PLA_RATIO, 2, "the vehicle has no planetary gear set", "architecture power_split",
-                        err)))
+      (st = unused_keys(s, HEV__K_PLA_RATIO, 2, "the vehicle has no planetary gear set",
+                        "architecture is not power_split", err)))
     return st;
   /* The machine on the sun has one reduction, the planetary set's. */
   int32_t red = HEV__EM_KEY(HEV_EM_P2_PLA, REDUCTION), cpl = HEV__EM_KEY(HEV_EM_P2_PLA, COUPLING);
@@ -240,12 +279,15 @@ int hev__spec_validate_components(const struct hev_spec *s, hev__err *err) {
     return hev__fail(err, HEV_ERR_INCONSISTENT, "%s: the machine on the sun gear is coupled by planetary.sun_reduction; "
                      "give that instead", hev__keys[s->slot[red].set ? red : cpl].name);
   if (arch == HEV__ARCH_CONVENTIONAL &&
-      (st = unused_keys(s, HEV__K_DCDC_EFF, 2, "a conventional vehicle has no HV bus", "architecture", err)))
+      (st = unused_keys(s, HEV__K_DCDC_EFF, 2, "a conventional vehicle has no HV bus", "architecture is conventional",
+                        err)))
     return st;
   for (int32_t pos = 0; pos < HEV_EM_COUNT; pos++) {
     if (!hev__spec_has_em(s, pos)) {
-      if ((st = unused_keys(s, HEV__EM_KEY(pos, TORQUE), HEV__EM_KEYS_PER_POS - 1, "there is no machine there",
-                            hev__keys[HEV__EM_KEY(pos, POWER)].name, err)))
+      char because[64];
+      snprintf(because, sizeof because, "%s is 0", hev__keys[HEV__EM_KEY(pos, POWER)].name);
+      if ((st = unused_keys(s, HEV__EM_KEY(pos, TORQUE), HEV__EM_KEYS_PER_POS - 1, "there is no machine there", because,
+                            err)))
         return st;
       continue;
     }
@@ -268,7 +310,7 @@ int hev__spec_validate_components(const struct hev_spec *s, hev__err *err) {
                        "battery.energy_kWh: a %s hybrid needs a traction battery (give its nominal energy)",
                        hev__spec_str(s, HEV__K_ARCHITECTURE));
     return unused_keys(s, HEV__K_BAT_VOLTAGE, HEV__K_BAT_R0_CHG - HEV__K_BAT_VOLTAGE + 1,
-                       "the vehicle has no traction battery", "battery.energy_kWh", err);
+                       "the vehicle has no traction battery", "battery.energy_kWh is 0", err);
   }
   if (!hybrid)
     return hev__fail(err, HEV_ERR_INCONSISTENT,
@@ -281,6 +323,7 @@ int hev__spec_validate_components(const struct hev_spec *s, hev__err *err) {
     return hev__fail(err, HEV_ERR_INCONSISTENT,
                      "battery.initial_soc: must be within [battery.soc_min, battery.soc_max] = [%.10g, %.10g], got %.10g",
                      hev__spec_num(s, HEV__K_BAT_SOC_MIN), hev__spec_num(s, HEV__K_BAT_SOC_MAX), soc0);
+  if ((st = control_valid(s, err))) return st;
   if ((st = derived_keys_in_range(s, HEV__K_BAT_CHEM, HEV__K_BAT_R0_CHG, err))) return st;
   if ((st = same_length(s, HEV__K_BAT_OCV_SOC, HEV__K_BAT_OCV_V, err)) ||
       (st = same_length(s, HEV__K_BAT_R0_SOC, HEV__K_BAT_R0_DIS, err)) ||

@@ -146,9 +146,9 @@ static void reviewed_rules(void **state) {
            " \"energy_kWh\": 1.3, \"nominal_voltage_V\": 201.6}}");
   assert_int_equal(hev_spec_from_json(ctx, doc, &s), HEV_ERR_INCONSISTENT);
   CONTAINS(hev_last_error(ctx), "em.p2_pla.reduction: the machine on the sun gear is coupled by planetary.sun_reduction");
-  /* planetary keys without a planetary set */
+  /* planetary keys without a planetary set, and why */
   expect(", \"planetary.ratio\": 2.6", HEV_ERR_INCONSISTENT,
-         "planetary.ratio: given, but the vehicle has no planetary gear set");
+         "planetary.ratio: given, but the vehicle has no planetary gear set (architecture is not power_split)");
   /* a peak efficiency that a user map would ignore */
   expect(", \"em.p2\": {\"peak_efficiency\": 0.95, \"map\": {\"speed_rpm\": [0, 12000], \"torque_Nm\": [0, 130],"
          " \"efficiency\": [0.9, 0.9, 0.9, 0.9]}}",
@@ -165,6 +165,30 @@ static void reviewed_rules(void **state) {
   hev_spec_destroy(s);
 }
 
+/* The controller's keys against each other and the battery's window: each
+ * accepted before, and the run then clamped or misread them. */
+static void control_keys_in_order(void **state) {
+  (void)state;
+  expect(", \"ecms.s_min\": 50, \"ecms.s_max\": 0.001", HEV_ERR_INCONSISTENT,
+         "ecms.s_min: must not exceed ecms.s_max (0.001), got 50");
+  expect(", \"ecms.s_min\": 2, \"ecms.s_max\": 2, \"ecms.s_const\": 2", HEV_OK, NULL); /* s fixed: allowed */
+  expect(", \"ecms.s_const\": 30", HEV_ERR_INCONSISTENT,
+         "ecms.s_const: must be within [ecms.s_min, ecms.s_max] = [0.1, 20], got 30");
+  expect(", \"ecms.s_max\": 2", HEV_ERR_INCONSISTENT, "ecms.s_const: must be within [ecms.s_min, ecms.s_max] = [0.1, 2], got ");
+  expect(", \"ecms.soc_target\": 0.05", HEV_ERR_INCONSISTENT,
+         "ecms.soc_target: must be within [battery.soc_min, battery.soc_max] = [0.2, 0.9], got 0.05");
+  /* fig. 6's thresholds out of order, against a derived neighbour */
+  expect(", \"supervisor.soc_min\": 0.85", HEV_ERR_INCONSISTENT,
+         "supervisor.soc_min: must not exceed supervisor.soc_max (0.7, derived), got 0.85");
+  expect(", \"supervisor.soc_inf\": 0.5, \"supervisor.soc_min\": 0.4", HEV_ERR_INCONSISTENT,
+         "supervisor.soc_inf: must not exceed supervisor.soc_min (0.4), got 0.5");
+  expect(", \"supervisor.soc_max\": 0.7, \"supervisor.soc_sup\": 0.65", HEV_ERR_INCONSISTENT,
+         "supervisor.soc_max: must not exceed supervisor.soc_sup (0.65), got 0.7");
+  /* equal thresholds collapse a region: allowed */
+  expect(", \"supervisor.soc_inf\": 0.5, \"supervisor.soc_min\": 0.5, \"supervisor.soc_max\": 0.6,"
+         " \"supervisor.soc_sup\": 0.6", HEV_OK, NULL);
+}
+
 static void battery_and_architecture(void **state) {
   (void)state;
   hev_spec *s = NULL;
@@ -179,7 +203,11 @@ static void battery_and_architecture(void **state) {
   CONTAINS(hev_last_error(ctx), "battery.chemistry: given, but the vehicle has no traction battery");
   /* keys of other absent components */
   assert_int_equal(hev_spec_from_json(ctx, "{\"eps\": {\"hv_aux_W\": 3000}}", &s), HEV_ERR_INCONSISTENT);
-  CONTAINS(hev_last_error(ctx), "eps.hv_aux_W: given, but a conventional vehicle has no HV bus");
+  CONTAINS(hev_last_error(ctx), "eps.hv_aux_W: given, but a conventional vehicle has no HV bus (architecture is "
+                                "conventional)");
+  /* a machine on a conventional car: its key and value */
+  assert_int_equal(hev_spec_from_json(ctx, "{\"em.p2.rated_power_kW\": 20}", &s), HEV_ERR_INCONSISTENT);
+  CONTAINS(hev_last_error(ctx), "em.p2.rated_power_kW: a conventional vehicle has no electric machine, got 20");
   /* a power split with the paper's vehicle 6 machines */
   assert_int_equal(hev_spec_from_json(ctx,
                                       "{\"architecture\": \"power_split\", \"em\": {\"p2_pla\": {\"rated_power_kW\": 42},"
@@ -200,6 +228,7 @@ int main(void) {
     cmocka_unit_test(bad_machine_data),
     cmocka_unit_test(bad_battery_data),
     cmocka_unit_test(battery_and_architecture),
+    cmocka_unit_test(control_keys_in_order),
     cmocka_unit_test(user_battery_tables),
     cmocka_unit_test(reviewed_rules),
   };
