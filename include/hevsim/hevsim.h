@@ -981,7 +981,7 @@ typedef struct hev_procedure_options {
   int32_t procedure;         /**< enum hev_procedure */
   const hev_cycle *cycle;    /**< NULL: the procedure's (wltc3b; ftp75, a hybrid's udds driven twice; hwfet;
                                   us06); else the caller's, only read */
-  double rcb_efficiency;     /**< eta of the Willans correction, at most 1; <= 0: 0.67 (docs/procedures.md) */
+  double rcb_efficiency;     /**< eta of the Willans correction, 0.1 to 1; <= 0: 0.67 (docs/procedures.md) */
   double rcb_soc_step;       /**< initial SoCs of the regression: the vehicle's +- 1 and 2 steps, at most 0.5;
                                   <= 0: 0.05 */
   double cs_tolerance;       /**< |delta SoC| of the balanced run, below 0.5; <= 0: 0.0005 */

@@ -1,6 +1,7 @@
 /* Public entry points of the test procedures: argument checks, the
  * procedure's cycle, then lib/procedure.
  * SPDX-License-Identifier: BSD-3-Clause */
+#include <math.h>
 #include <stddef.h>
 #include <string.h>
 
@@ -27,8 +28,10 @@ static int check(hev_vehicle *v, const hev_procedure_options *o) {
   if (!hev__procedure_name(o->procedure))
     return hev__fail(&v->err, HEV_ERR_RANGE, "procedure: must be an enum hev_procedure (0..4), got %d",
                      (int)o->procedure);
-  if (!(o->rcb_efficiency <= 0.0 || o->rcb_efficiency <= 1.0))
-    return hev__fail(&v->err, HEV_ERR_RANGE, "rcb_efficiency: must be within (0, 1], or <= 0 for 0.67, got %g",
+  /* an efficiency: the 12 V alternator's 0.67 of GTR 15 or 1; below 0.1 it is
+   * no conversion path's, and the Willans correction divides by it */
+  if (!(o->rcb_efficiency <= 0.0 || (o->rcb_efficiency >= 0.1 && o->rcb_efficiency <= 1.0)))
+    return hev__fail(&v->err, HEV_ERR_RANGE, "rcb_efficiency: must be within [0.1, 1], or <= 0 for 0.67, got %g",
                      o->rcb_efficiency);
   if (!(o->rcb_soc_step <= 0.0 || o->rcb_soc_step <= 0.5))
     return hev__fail(&v->err, HEV_ERR_RANGE, "rcb_soc_step: must be within (0, 0.5], or <= 0 for 0.05, got %g",
@@ -50,6 +53,25 @@ static int check(hev_vehicle *v, const hev_procedure_options *o) {
                      (unsigned)HEV__PHASE_RESULT_V0_SIZE, o->phases[0].struct_size);
   if (o->procedure == HEV_PROCEDURE_PHEV_WLTP && !v->pt.hybrid)
     return hev__fail(&v->err, HEV_ERR_UNSUPPORTED, "phev-wltp: the vehicle has no traction battery to deplete");
+  return HEV_OK;
+}
+
+/* Every figure of a result, so that none that is not finite is returned
+ * as a result (it would be a defect of the procedure's arithmetic). */
+#define RESULT_FIGURES                                                                                              \
+  X(distance_km) X(co2_g_per_km) X(fuel_l_per_100km) X(co2_g_per_mi) X(fuel_mpg) X(cs_co2_g_per_km)              \
+  X(cs_delta_e_reess_Wh) X(cs_fuel_energy_MJ) X(rcb_criterion_percent) X(rcb_threshold_percent)                   \
+  X(rcb_k_co2_g_per_km_per_Wh) X(co2_rcb_regression_g_per_km) X(co2_rcb_willans_g_per_km) X(co2_balanced_g_per_km) \
+  X(balanced_delta_soc) X(balanced_s_const) X(cd_range_km) X(cd_electric_range_km) X(uf_sum) X(co2_cd_g_per_km)    \
+  X(co2_weighted_g_per_km) X(fuel_weighted_l_per_100km) X(ec_cd_Wh_per_km) X(ec_weighted_Wh_per_km)               \
+  X(co2_cs_g_per_km) X(cs_hot_co2_g_per_km)
+
+static int figures_finite(hev_vehicle *v, const hev_procedure_result *r) {
+#define X(f)                                                                                                   \
+  if (!isfinite(r->f))                                                                                         \
+    return hev__fail(&v->err, HEV_ERR_SIMULATION, "internal error: the result's " #f " is not finite (%g)", r->f);
+  RESULT_FIGURES
+#undef X
   return HEV_OK;
 }
 
@@ -86,6 +108,7 @@ int hev_procedure_run(hev_vehicle *v, const hev_procedure_options *options, hev_
     hev__cycle_free(v->procedure_cycle);
     v->procedure_cycle = own;
   }
+  if (!st) st = figures_finite(v, &r);
   if (st) {
     hev__err_prefix(&v->err, name);
     return st;

@@ -106,6 +106,9 @@ static int check_options(hev_vehicle *v, const hev_run_options *o) {
                      (int)o->integrator);
   if (HAS_FIELD(o, reserved4) && o->reserved4 != 0)
     return hev__fail(&v->err, HEV_ERR_ARG, "reserved4: must be 0 (HEV_RUN_OPTIONS_INIT), got %d", (int)o->reserved4);
+  if (HAS_FIELD(o, ambient_C) && isnan(o->ambient_C)) /* NaN is not the sentinel "below -273.15" */
+    return hev__fail(&v->err, HEV_ERR_RANGE, "ambient_C: must be within [-40, 60] degC (or the sentinel "
+                     "HEV_RUN_OPTIONS_INIT sets, for the vehicle's), got nan");
   if (HAS_FIELD(o, ambient_C) && o->ambient_C >= -273.15 && !(o->ambient_C >= -40.0 && o->ambient_C <= 60.0))
     return hev__fail(&v->err, HEV_ERR_RANGE,
                      "ambient_C: must be within [-40, 60] degC, or below -273.15 for the vehicle's, got %g",

@@ -193,6 +193,10 @@ static void ice_start_options(void **state) {
   o.ambient_C = 70.0;
   assert_int_equal(hev_run(f.v, c, &o, &s, NULL, NULL), HEV_ERR_RANGE);
   CONTAINS(hev_vehicle_error(f.v), "ambient_C: must be within [-40, 60] degC, or below -273.15 for the vehicle's, got 70");
+  o.ambient_C = NAN; /* not the sentinel: it meant the vehicle's before */
+  assert_int_equal(hev_run(f.v, c, &o, &s, NULL, NULL), HEV_ERR_RANGE);
+  CONTAINS(hev_vehicle_error(f.v), "ambient_C: must be within [-40, 60] degC");
+  CONTAINS(hev_vehicle_error(f.v), "got nan");
   o.ambient_C = -300.0; /* the vehicle's again */
   assert_int_equal(hev_run(f.v, c, &o, &s, NULL, NULL), HEV_OK);
   assert_double_near(s.ambient_C, ambient, 0.0);
@@ -461,7 +465,12 @@ static void procedure_refused(void **state) {
   po.procedure = HEV_PROCEDURE_WLTP;
   po.rcb_efficiency = 1.5;
   assert_int_equal(hev_procedure_run(f.v, &po, &r), HEV_ERR_RANGE);
-  CONTAINS(hev_vehicle_error(f.v), "rcb_efficiency: must be within (0, 1], or <= 0 for 0.67, got 1.5");
+  CONTAINS(hev_vehicle_error(f.v), "rcb_efficiency: must be within [0.1, 1], or <= 0 for 0.67, got 1.5");
+  po.rcb_efficiency = 5e-324; /* the Willans correction divided by it: -inf, returned as a result before */
+  assert_int_equal(hev_procedure_run(f.v, &po, &r), HEV_ERR_RANGE);
+  CONTAINS(hev_vehicle_error(f.v), "rcb_efficiency: must be within [0.1, 1], or <= 0 for 0.67, got 4.94066e-324");
+  po.rcb_efficiency = NAN;
+  assert_int_equal(hev_procedure_run(f.v, &po, &r), HEV_ERR_RANGE);
   po.rcb_efficiency = 0.0;
   po.max_cd_cycles = -1;
   assert_int_equal(hev_procedure_run(f.v, &po, &r), HEV_ERR_RANGE);
