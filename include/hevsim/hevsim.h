@@ -767,7 +767,7 @@ typedef struct hev_summary {
   double loss_brakes_kWh;       /**< friction brakes */
   double aux_energy_kWh;        /**< energy to the auxiliaries (alternator; a hybrid's bus loads) */
   double storage_change_kWh;    /**< traction battery energy change, > 0 charged */
-  double audit_residual_rel;    /**< energy audit residual / fuel energy */
+  double audit_residual_rel;    /**< energy audit residual / fuel energy (no fuel: / the energy that flowed) */
   double soc_start;             /**< traction battery SoC at the start (0 without one) */
   double soc_end;               /**< and at the end */
   /* since 0.3.0 */

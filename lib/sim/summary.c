@@ -72,7 +72,13 @@ void hev__vehicle_summary(const struct hev_vehicle *v, hev_summary *out) {
   s.storage_change_kWh = t->storage_J / KWH;
   double out_J = t->wheel_net_J + engine_J + t->clutch_J + t->gearbox_J + t->fd_J + t->brake_J + t->aux_J +
                  t->em_J + t->battery_J + t->dcdc_J + t->storage_J;
-  double scale = fabs(t->fuel_energy_J) > 0.0 ? fabs(t->fuel_energy_J) : 1.0;
+  /* relative to the fuel energy; a run without fuel (all-electric): to the
+   * energy that flows, the terms' magnitudes (a residual in joules would
+   * read as relative) */
+  double flow_J = fabs(t->wheel_net_J) + fabs(engine_J) + fabs(t->clutch_J) + fabs(t->gearbox_J) + fabs(t->fd_J) +
+                  fabs(t->brake_J) + fabs(t->aux_J) + fabs(t->em_J) + fabs(t->battery_J) + fabs(t->dcdc_J) +
+                  fabs(t->storage_J);
+  double scale = fabs(t->fuel_energy_J) > 0.0 ? fabs(t->fuel_energy_J) : flow_J > 0.0 ? flow_J : 1.0;
   s.audit_residual_rel = (t->fuel_energy_J - out_J) / scale;
   s.soc_start = v->pt.hybrid ? v->soc0 : 0.0;
   s.soc_end = v->state.soc;

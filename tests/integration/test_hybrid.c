@@ -298,6 +298,35 @@ static void braking_at_the_bottom_of_the_window(void **state) {
   hev_context_destroy(ctx);
 }
 
+/* A run that burns no fuel (a plug-in's charge-depleting FTP-75, twice):
+ * the audit's residual is relative to the energy that flowed, below 1e-9
+ * like a run with fuel's (it was the residual in joules, -1.2e-7). */
+static void audit_without_fuel(void **state) {
+  (void)state;
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  hev_spec *s;
+  assert_int_equal(hev_spec_from_preset(ctx, "series-parallel-phev-suv", &s), HEV_OK);
+  hev_vehicle *v;
+  if (hev_vehicle_create(ctx, s, &v)) fail_msg("%s", hev_last_error(ctx));
+  hev_cycle *c;
+  assert_int_equal(hev_cycle_builtin(ctx, "ftp75", &c), HEV_OK);
+  hev_run_options o = HEV_RUN_OPTIONS_INIT;
+  o.charge_depleting = 1;
+  o.repeat = 2;
+  hev_summary sum;
+  memset(&sum, 0, sizeof sum);
+  sum.struct_size = sizeof sum;
+  if (hev_run(v, c, &o, &sum, NULL, NULL)) fail_msg("%s", hev_vehicle_error(v));
+  assert_double_near(sum.fuel_energy_J, 0.0, 0.0); /* electric all the way */
+  assert_true(sum.storage_change_kWh < -1.0);       /* the energy that flowed came from the battery */
+  if (!(fabs(sum.audit_residual_rel) < 1e-9)) fail_msg("audit residual %g", sum.audit_residual_rel);
+  hev_vehicle_destroy(v);
+  hev_spec_destroy(s);
+  hev_cycle_destroy(c);
+  hev_context_destroy(ctx);
+}
+
 /* A plug-in's charge-depleting run over WLTC 3b three times back to back:
  * from a full battery the vehicle drives electrically, starting its ICE only
  * when the power or the speed needs it, until the SoC comes down to the CS
@@ -536,6 +565,7 @@ int main(void) {
     cmocka_unit_test(modes_and_starts_follow_the_machines),
     cmocka_unit_test(infeasible_requests_are_reported),
     cmocka_unit_test(braking_at_the_bottom_of_the_window),
+    cmocka_unit_test(audit_without_fuel),
     cmocka_unit_test(charge_depleting_run),
     cmocka_unit_test(callers_of_older_headers),
   };
