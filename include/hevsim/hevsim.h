@@ -701,7 +701,8 @@ typedef struct hev_phase_result {
 typedef struct hev_run_options {
   uint32_t struct_size;    /**< sizeof(hev_run_options) of the caller's header (HEV_RUN_OPTIONS_INIT sets it) */
   double initial_soc;      /**< < 0: the vehicle's default; else 0..1, within the battery's window. Ignored by
-                                vehicles without a traction battery. */
+                                vehicles without a traction battery. The run's start only: ecms.soc_target
+                                (by default the key battery.initial_soc) stays the vehicle's */
   hev_state *trace;        /**< optional caller buffer, one hev_state per step, written during the run and never
                                 kept; set trace[0].struct_size = sizeof(hev_state) (the stride) */
   int64_t trace_capacity;  /**< elements in trace; HEV_ERR_ARG if too few */
