@@ -168,6 +168,7 @@ static void apply_options(hev_vehicle *v, const hev_run_options *o) {
   v->ice_start = o && HAS_FIELD(o, ice_start) ? o->ice_start : HEV_ICE_START_VEHICLE;
   v->integrator = o && HAS_FIELD(o, integrator) ? o->integrator : HEV_INTEGRATOR_EXPLICIT;
   v->substeps = o && HAS_FIELD(o, substeps) && o->substeps > 1 ? o->substeps : 1;
+  if (v->pt.hybrid) v->pt.battery.power_held = v->integrator == HEV_INTEGRATOR_CVODE || v->substeps > 1;
   v->ice_t0_C = ice_start_temperature(v, v->ice_start, o && HAS_FIELD(o, ice_temperature_C) ? o->ice_temperature_C : 0.0);
   v->drives = v->phases_per_drive = 0;
   v->cs_runs = 0;

@@ -478,6 +478,18 @@ double hev__battery_max_discharge_power(const hev__battery *b, double soc, doubl
   if (dt_s > 0.0 && isfinite(dt_s))                      /* SoC(t + dt) >= soc_min */
     im = fmin(im, fmax((soc - b->soc_min) * b->capacity_As / dt_s, 0.0));
   double p = im * (ocv - r0 * im);
+  if (b->power_held && dt_s > 0.0 && isfinite(dt_s)) {
+    /* The power held over the step draws a current that rises as the OCV
+     * falls; at most the current of the window's edge (OCV at soc_min, the
+     * larger R0 of the two ends), whose mean over the step must stay within
+     * the window's charge. */
+    int32_t j = 0;
+    double u = 0.0;
+    grid_at(b, b->soc_min, &j, &u);
+    double ocv_e = lerp_at(b->ocv_V, j, u), r_e = fmax(r0, lerp_at(b->r0_dis_ohm, j, u) * b->r0_temp_factor);
+    double iw = fmin(fmax((soc - b->soc_min) * b->capacity_As / dt_s, 0.0), ocv_e / (2.0 * r_e));
+    p = fmin(p, iw * (ocv_e - r_e * iw));
+  }
   p = fmin(p, b->p_max_discharge_W);
   return p > 0.0 ? p : 0.0;
 }

@@ -66,6 +66,11 @@ typedef struct hev__battery {
    * Arrhenius): 1 at build; the step sets it from the thermal network. It
    * multiplies every R0 the functions below read. */
   double r0_temp_factor;
+  /* 1 while a run holds the terminal power over a step and follows
+   * OCV(SoC) within it (CVODE, sub-steps): the current then rises as the
+   * SoC falls, and hev__battery_max_discharge_power bounds the window's
+   * share at the window's edge (docs/model/integration.md) */
+  int32_t power_held;
 } hev__battery;
 
 /* The operating point of one terminal power request. */

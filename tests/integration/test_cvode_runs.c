@@ -7,6 +7,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <cmocka.h>
@@ -61,6 +62,68 @@ static void cvode_matches_explicit(void **state) {
   hev_context_destroy(ctx);
 }
 
+/* The battery's window with the power held over a step (CVODE, sub-steps):
+ * a power split with a 1 kW ICE drains its battery to soc_min on FTP-75, and
+ * in 30 s steps a parallel hybrid with a 5 kW ICE does on a cycle of long
+ * steps; the SoC never leaves the window (it went 1e-7 and 2e-4 below with
+ * the limit of the explicit step's prediction, docs/model/integration.md). */
+static void window_with_the_power_held(void **state) {
+  (void)state;
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  hev_cycle *ftp = NULL, *slow = NULL;
+  assert_int_equal(hev_cycle_builtin(ctx, "ftp75", &ftp), HEV_OK);
+  enum { N_SLOW = 41 };
+  double t[N_SLOW], kmh[N_SLOW];
+  for (int i = 0; i < N_SLOW; i++) { /* 30 s steps up and down between 0 and 100 km/h */
+    t[i] = 30.0 * i;
+    kmh[i] = i == 0 || i == N_SLOW - 1 ? 0.0 : 50.0 + 50.0 * sin(0.7 * i);
+  }
+  for (int i = 0; i < N_SLOW; i++) kmh[i] /= 3.6;
+  assert_int_equal(hev_cycle_from_arrays(ctx, N_SLOW, t, kmh, NULL, &slow), HEV_OK);
+  static const struct {
+    const char *preset;
+    double ice_kW;
+    int slow;
+  } cases[] = {{"powersplit-full-hatchback", 1.0, 0}, {"parallel-full-suv", 5.0, 1}};
+  int32_t n = 2474; /* FTP-75's steps, the longer cycle */
+  hev_state *tr = calloc((size_t)n, sizeof *tr);
+  assert_non_null(tr);
+  for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
+    hev_spec *s;
+    hev_vehicle *v;
+    assert_int_equal(hev_spec_from_preset(ctx, cases[i].preset, &s), HEV_OK);
+    assert_int_equal(hev_spec_set(s, "ice.rated_power_kW", cases[i].ice_kW), HEV_OK);
+    double lo;
+    assert_int_equal(hev_spec_get(s, "battery.soc_min", &lo), HEV_OK);
+    if (hev_vehicle_create(ctx, s, &v)) fail_msg("%s", hev_last_error(ctx));
+    for (int k = 0; k < 2; k++) { /* CVODE (where built), 20 sub-steps */
+      if (k == 0 && !hev_integrator_available(HEV_INTEGRATOR_CVODE)) continue;
+      hev_run_options o = HEV_RUN_OPTIONS_INIT;
+      o.integrator = k == 0 ? HEV_INTEGRATOR_CVODE : HEV_INTEGRATOR_EXPLICIT;
+      o.substeps = k == 1 ? 20 : 0;
+      tr[0].struct_size = sizeof *tr;
+      o.trace = tr;
+      o.trace_capacity = n;
+      hev_summary sum = {0};
+      sum.struct_size = sizeof sum;
+      const hev_cycle *c = cases[i].slow ? slow : ftp;
+      if (hev_run(v, c, &o, &sum, NULL, NULL)) fail_msg("%s: %s", cases[i].preset, hev_vehicle_error(v));
+      double least = 1.0;
+      for (int64_t j = 0; j < sum.n_steps; j++) least = fmin(least, tr[j].soc);
+      printf("  %-28s %s: least SoC %.12f (window from %.3f)\n", cases[i].preset, k == 0 ? "cvode" : "x20", least, lo);
+      if (!(least >= lo)) fail_msg("%s: SoC %.17g below the window's %.17g", cases[i].preset, least, lo);
+      if (!(least < lo + 0.01)) fail_msg("%s: the run did not reach the window's edge (%.6f)", cases[i].preset, least);
+    }
+    hev_vehicle_destroy(v);
+    hev_spec_destroy(s);
+  }
+  free(tr);
+  hev_cycle_destroy(slow);
+  hev_cycle_destroy(ftp);
+  hev_context_destroy(ctx);
+}
+
 static void refused_without_cvode(void **state) {
   (void)state;
   assert_int_equal(hev_integrator_available(HEV_INTEGRATOR_EXPLICIT), 1);
@@ -98,6 +161,7 @@ static void refused_without_cvode(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(cvode_matches_explicit),
+      cmocka_unit_test(window_with_the_power_held),
       cmocka_unit_test(refused_without_cvode),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
