@@ -1,8 +1,47 @@
 /* Long-option matching for the commands' argument loops.
  * SPDX-License-Identifier: BSD-3-Clause */
+#include <ctype.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "cli.h"
+
+/* A decimal number as the vehicle files and CSV readers take one
+ * ([+-]digits[.digits][e[+-]digits]): strtod alone also reads hexadecimal,
+ * "inf", "nan" and leading blanks. */
+int cli_decimal(const char *text, double *out) {
+  const char *p = text;
+  if (*p == '+' || *p == '-') p++;
+  int digits = 0;
+  while (isdigit((unsigned char)*p)) p++, digits++;
+  if (*p == '.') {
+    p++;
+    while (isdigit((unsigned char)*p)) p++, digits++;
+  }
+  if (!digits) return 0;
+  if (*p == 'e' || *p == 'E') {
+    p++;
+    if (*p == '+' || *p == '-') p++;
+    if (!isdigit((unsigned char)*p)) return 0;
+    while (isdigit((unsigned char)*p)) p++;
+  }
+  if (*p != '\0') return 0;
+  *out = strtod(text, NULL);
+  return 1;
+}
+
+/* A whole number in decimal digits (an optional sign), any size: *out is
+ * its value when it fits a long, else the sign's LONG_MIN / LONG_MAX (the
+ * caller's range check then refuses it, quoting the text). */
+int cli_whole(const char *text, long *out) {
+  const char *p = text + (*text == '+' || *text == '-');
+  if (!isdigit((unsigned char)*p)) return 0;
+  while (isdigit((unsigned char)*p)) p++;
+  if (*p != '\0') return 0;
+  *out = strtol(text, NULL, 10); /* saturates on overflow */
+  return 1;
+}
 
 int cli_is_help(const char *arg) {
   return strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0;
@@ -28,4 +67,11 @@ int cli_opt_value(int argc, char **argv, int *i, const char *cmd, const char *na
   }
   *value = argv[++*i];
   return 1;
+}
+
+int cli_same_file(const char *a, const char *b) {
+  struct stat sa, sb;
+  if (strcmp(a, b) == 0) return 1;
+  /* another spelling of the same file (./x, an absolute path, a link) */
+  return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }

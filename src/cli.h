@@ -69,6 +69,13 @@ int cli_opt_value(int argc, char **argv, int *i, const char *cmd, const char *na
                   const char **value);
 /* 1 if arg asks for help (-h, --help). */
 int cli_is_help(const char *arg);
+/* Option values: 1 if text is a decimal number (cli_decimal) or a whole
+ * number (cli_whole), with its value in *out; 0 if not. */
+int cli_decimal(const char *text, double *out);
+int cli_whole(const char *text, long *out);
+/* 1 if the paths name one file (the same text, or the same file by
+ * another spelling), so that an output never replaces an input. */
+int cli_same_file(const char *a, const char *b);
 
 /* Help texts (help.c). cli_help returns 0, or -1 for an unknown command. */
 void cli_print_usage(FILE *out);

@@ -28,6 +28,14 @@ typedef struct run_args {
   int n_sets;
 } run_args;
 
+static int is_builtin_cycle(const char *name) {
+  for (int32_t i = 0; i < hev_cycle_builtin_count(); i++) {
+    const char *b = hev_cycle_builtin_name(i);
+    if (b && strcmp(b, name) == 0) return 1;
+  }
+  return 0;
+}
+
 static int parse_args(int argc, char **argv, run_args *a) {
   for (int i = 1; i < argc; i++) {
     const char *arg = argv[i];
@@ -98,6 +106,10 @@ static int parse_args(int argc, char **argv, run_args *a) {
     return cli_usage_error("run", "--preset and --vehicle exclude each other");
   if (a->trace_path && !a->trace_path[0])
     return cli_usage_error("run", "empty --trace file name");
+  if (a->trace_path && a->vehicle_file && cli_same_file(a->trace_path, a->vehicle_file))
+    return cli_usage_error("run", "--trace %s would overwrite the vehicle file %s", a->trace_path, a->vehicle_file);
+  if (a->trace_path && a->cycle && !is_builtin_cycle(a->cycle) && cli_same_file(a->trace_path, a->cycle))
+    return cli_usage_error("run", "--trace %s would overwrite the cycle file %s", a->trace_path, a->cycle);
   if (a->cs && a->cd) return cli_usage_error("run", "--cs and --cd exclude each other");
   if (a->procedure && (a->cs || a->cd || a->repeat || a->initial_soc || a->trace_path || a->ice_start))
     return cli_usage_error("run", "--procedure sets the runs itself: it excludes --cs, --cd, --repeat, "
@@ -118,23 +130,12 @@ static int parse_args(int argc, char **argv, run_args *a) {
 /* Parse --initial-soc: usage error for text that is not a number, input
  * error for a number outside 0..1. */
 static int parse_soc(const char *text, double *soc) {
-  char *end;
-  *soc = strtod(text, &end);
-  if (end == text || *end != '\0')
-    return cli_usage_error("run", "--initial-soc needs a number, got '%s'", text);
+  if (!cli_decimal(text, soc)) return cli_usage_error("run", "--initial-soc needs a number, got '%s'", text);
   if (!isfinite(*soc) || *soc < 0.0 || *soc > 1.0) {
     cli_error("--initial-soc: must be between 0 and 1, got %s", text);
     return CLI_INPUT;
   }
   return CLI_OK;
-}
-
-static int is_builtin_cycle(const char *name) {
-  for (int32_t i = 0; i < hev_cycle_builtin_count(); i++) {
-    const char *b = hev_cycle_builtin_name(i);
-    if (b && strcmp(b, name) == 0) return 1;
-  }
-  return 0;
 }
 
 static int load_spec(hev_context *ctx, const run_args *a, hev_spec **spec) {
@@ -304,26 +305,25 @@ static int simulate(const run_args *a, hev_vehicle *veh, const hev_cycle *cycle,
   if (a->ice_start) opts.ice_start = strcmp(a->ice_start, "hot") == 0 ? HEV_ICE_START_HOT : HEV_ICE_START_COLD;
   if (a->integrator && strcmp(a->integrator, "cvode") == 0) opts.integrator = HEV_INTEGRATOR_CVODE;
   if (a->substeps) {
-    char *end;
-    long n = strtol(a->substeps, &end, 10);
-    if (end == a->substeps || *end != '\0') return cli_usage_error("run", "--substeps needs a whole number, got '%s'", a->substeps);
-    /* out of range: the library says so, with the value */
-    opts.substeps = n < INT32_MIN ? INT32_MIN : n > INT32_MAX ? INT32_MAX : (int32_t)n;
+    long n = 0;
+    if (!cli_whole(a->substeps, &n)) return cli_usage_error("run", "--substeps needs a whole number, got '%s'", a->substeps);
+    if (n < 1 || n > 1000) { /* the library's 0 ("one") is not a count of sub-steps */
+      cli_error("--substeps: must be within [1, 1000], got %s", a->substeps);
+      return CLI_INPUT;
+    }
+    opts.substeps = (int32_t)n;
   }
   if (a->ambient) {
-    char *end;
-    opts.ambient_C = strtod(a->ambient, &end);
-    if (end == a->ambient || *end != '\0' || !isfinite(opts.ambient_C))
+    if (!cli_decimal(a->ambient, &opts.ambient_C) || !isfinite(opts.ambient_C))
       return cli_usage_error("run", "--ambient needs a temperature in degC, got '%s'", a->ambient);
-    if (opts.ambient_C < -273.15) {
-      cli_error("--ambient: below absolute zero, got %s", a->ambient);
+    if (!(opts.ambient_C >= -40.0 && opts.ambient_C <= 60.0)) { /* the library's range, without its sentinel */
+      cli_error("--ambient: must be within [-40, 60] degC, got %s", a->ambient);
       return CLI_INPUT;
     }
   }
   if (a->repeat) {
-    char *end;
-    long n = strtol(a->repeat, &end, 10);
-    if (end == a->repeat || *end != '\0') return cli_usage_error("run", "--repeat needs a whole number, got '%s'", a->repeat);
+    long n = 0;
+    if (!cli_whole(a->repeat, &n)) return cli_usage_error("run", "--repeat needs a whole number, got '%s'", a->repeat);
     if (n < 1 || n > 1000) {
       cli_error("--repeat: must be within [1, 1000], got %s", a->repeat);
       return CLI_INPUT;

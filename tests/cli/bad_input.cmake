@@ -48,3 +48,8 @@ hev_bad(ARGS run --cycle "${HEV_WORK}/no_time.csv" NAMES no_time.csv time_s)
 # Run options.
 hev_bad(ARGS run --initial-soc 1.5 NAMES --initial-soc 1.5)
 hev_bad(ARGS run --initial-soc -0.1 NAMES --initial-soc)
+# numbers of options: the range with the value as typed (not the library's
+# clamped value or its sentinel)
+hev_bad(ARGS run --cycle hwfet --substeps 0 NAMES "--substeps: must be within [1, 1000], got 0")
+hev_bad(ARGS run --cycle hwfet --substeps 99999999999 NAMES "--substeps: must be within [1, 1000], got 99999999999")
+hev_bad(ARGS run --cycle hwfet --ambient -100 NAMES "--ambient: must be within [-40, 60] degC, got -100")
