@@ -1264,7 +1264,9 @@ typedef struct hev_fleet_report {
  * \retval HEV_ERR_NOMEM
  * \retval HEV_ERR_IO a file that cannot be read or written (a cycle that is
  *         not built in is read as a file)
- * \retval HEV_ERR_PARSE a malformed CSV or a bad header
+ * \retval HEV_ERR_PARSE a bad header row (malformed CSV, a column unnamed
+ *         or named twice, no `id` or `base`); a malformed data row is
+ *         one of the failed rows instead, and the run goes on
  * \retval HEV_ERR_NOT_FOUND an unknown procedure
  * \retval HEV_ERR_CYCLE a cycle file that is not a valid cycle
  * \retval HEV_ERR_INCONSISTENT a journal of another run (with resume)

@@ -56,7 +56,10 @@ const char *hev__fleet_status_name(int status);
 typedef struct hev__fleet_row {
   int64_t number;      /* 1-based data row number */
   int32_t first_field; /* index into the reader's field table */
-  int32_t n_fields;
+  int32_t n_fields;    /* of a malformed row: the fields complete before the error */
+  int32_t status;      /* HEV_OK, or HEV_ERR_PARSE: malformed (hev__fleet_reader_malformed says why) */
+  long line, last_line; /* the physical lines the row spans, 1-based */
+  size_t message;      /* of a malformed row: offset of the reason in the chunk's text */
 } hev__fleet_row;
 
 typedef struct hev__fleet_reader hev__fleet_reader;
@@ -68,11 +71,18 @@ void hev__fleet_reader_close(hev__fleet_reader *r);
 int32_t hev__fleet_reader_columns(const hev__fleet_reader *r);
 const char *hev__fleet_reader_column(const hev__fleet_reader *r, int32_t i);
 /* Read up to max rows into the reader's chunk (the previous chunk's rows
- * are gone); *n says how many, 0 at the end of the file. */
+ * are gone); *n says how many, 0 at the end of the file. A data row that
+ * is not well-formed CSV (a stray quote, a field over 64 KiB, a quote not
+ * closed by the end of the file, a NUL byte) is kept as a row with status
+ * HEV_ERR_PARSE, and reading goes on at the line after the one where the
+ * error was found: one bad line does not stop a fleet. A bad header, a read
+ * error or no memory still fail the call. */
 int hev__fleet_reader_next(hev__fleet_reader *r, int32_t max, int32_t *n);
 /* Row i of the chunk, and field j of a row (NUL-terminated). */
 const hev__fleet_row *hev__fleet_reader_row(const hev__fleet_reader *r, int32_t i);
 const char *hev__fleet_reader_field(const hev__fleet_reader *r, const hev__fleet_row *row, int32_t j);
+/* Why a row with status HEV_ERR_PARSE is malformed (no file or row prefix). */
+const char *hev__fleet_reader_malformed(const hev__fleet_reader *r, const hev__fleet_row *row);
 /* Count the data rows of the file from here without keeping them. */
 int hev__fleet_reader_skip_all(hev__fleet_reader *r, int64_t *n);
 

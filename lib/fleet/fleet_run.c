@@ -390,15 +390,29 @@ static void row_ok(const engine *e, row_out *out, const hev__fleet_row *row, con
 /* Simulate one row over every run into out (called on the row's thread). */
 static void run_row(const engine *e, worker *w, const hev__fleet_row *row, row_out *out) {
   const hev__fleet_reader *r = e->reader;
-  int whole = row->n_fields == e->n_in;
-  const char *id = whole || row->n_fields > e->id_col ? hev__fleet_reader_field(r, row, e->id_col) : "";
-  const char *base = whole ? hev__fleet_reader_field(r, row, e->base_col) : "";
+  int whole = row->status == HEV_OK && row->n_fields == e->n_in;
+  const char *id = row->n_fields > e->id_col ? hev__fleet_reader_field(r, row, e->id_col) : "";
+  const char *base =
+      whole || (row->status && row->n_fields > e->base_col) ? hev__fleet_reader_field(r, row, e->base_col) : "";
   char msg[HEV__ERR_LEN + 512];
   int st = HEV_OK;
   out->text.len = 0;
   out->failed = 0;
   hev__err_clear(&w->err);
-  if (!whole) {
+  if (row->status) { /* the id when it was read before the error; the lines always */
+    char where[64];
+    if (row->last_line > row->line)
+      snprintf(where, sizeof where, "lines %ld-%ld", row->line, row->last_line);
+    else
+      snprintf(where, sizeof where, "line %ld", row->line);
+    st = row->status;
+    if (id[0])
+      snprintf(msg, sizeof msg, "row %lld (id '%s'), %s: malformed CSV: %s", (long long)row->number, id, where,
+               hev__fleet_reader_malformed(r, row));
+    else
+      snprintf(msg, sizeof msg, "row %lld, %s: malformed CSV: %s", (long long)row->number, where,
+               hev__fleet_reader_malformed(r, row));
+  } else if (!whole) {
     st = HEV_ERR_PARSE;
     snprintf(msg, sizeof msg, "row %lld: %d fields, the header has %d", (long long)row->number, (int)row->n_fields,
              (int)e->n_in);
@@ -540,7 +554,8 @@ static int run_chunk(engine *e, int64_t k, int32_t n) {
   for (int32_t i = 0; i < n; i++) {
     const hev__fleet_row *row = hev__fleet_reader_row(e->reader, i);
     e->outs[i].base = -1;
-    if (row->n_fields == e->n_in) e->outs[i].base = base_find(e, hev__fleet_reader_field(e->reader, row, e->base_col));
+    if (row->status == HEV_OK && row->n_fields == e->n_in)
+      e->outs[i].base = base_find(e, hev__fleet_reader_field(e->reader, row, e->base_col));
   }
   int32_t jobs = e->jobs < n ? e->jobs : n;
 #ifdef _OPENMP

@@ -1,7 +1,8 @@
 # hevsim fleet: a fleet row's figures are those of `hevsim run --json` for
 # the same vehicle; progress lines without a terminal, nothing with
 # --quiet; a run killed (SIGKILL) in the middle and resumed gives the bytes
-# of an uninterrupted run; --part and --merge; usage errors.
+# of an uninterrupted run; --part and --merge; a malformed CSV line fails
+# its row only; usage errors.
 include(${CMAKE_CURRENT_LIST_DIR}/helpers/cli_common.cmake)
 
 file(WRITE "${HEV_WORK}/fleet.csv"
@@ -64,6 +65,28 @@ string(FIND "${p_err}" "\r" cr)
 if(NOT cr EQUAL -1)
   message(SEND_ERROR "progress without a terminal: no carriage returns expected:\n${p_err}")
 endif()
+
+# --- a malformed CSV line fails its row only, with the progress display's
+# counting pass and without it (--quiet)
+file(WRITE "${HEV_WORK}/malformed.csv"
+  "id,base,mass_kg\n"
+  "ok1,conventional,1600\n"
+  "bad\"q,conventional,1600\n"
+  "ok2,conventional,1700\n"
+  "unterm,\"conventional,1600\n")
+foreach(quiet "" "--quiet")
+  hev_exec(mal 3 fleet malformed.csv --out mal.csv --cycle us06 ${quiet})
+  if(quiet STREQUAL "")
+    hev_contains("malformed: progress" "${mal_err}" "hevsim fleet: 4/4 rows (100.0%)"
+                 "4 results written, 2 failed (the first in row 2)")
+  endif()
+  file(READ "${HEV_WORK}/mal.csv" mal)
+  hev_contains("malformed rows ${quiet}" "${mal}"
+    "\n1,ok1,conventional,,us06,ok,,"
+    "\n2,,,,us06,parse,\"row 2, line 3: malformed CSV: a quote in unquoted field 1 (quote the field and double its quotes)\","
+    "\n3,ok2,conventional,,us06,ok,,"
+    "\n4,unterm,,,us06,parse,\"row 4 (id 'unterm'), line 5: malformed CSV: quoted field 2 is not closed by the end of the file\",")
+endforeach()
 
 # --- killed mid-run (SIGKILL) and resumed: the bytes of an uninterrupted run
 set(rows "id,base\n")

@@ -3,7 +3,8 @@
  * chunk, or with a torn write after its last commit, resumes to the same
  * bytes; a row's figures are those of hev_run and hev_procedure_run of the
  * same vehicle; every bad row is reported with its row, id, column and
- * value while the good rows are finished; every refused input says why.
+ * value while the good rows are finished; a malformed CSV line costs its
+ * row only; every refused input says why.
  * SPDX-License-Identifier: BSD-3-Clause */
 #define _POSIX_C_SOURCE 200809L
 #include <setjmp.h>
@@ -113,7 +114,8 @@ static int teardown(void **state) {
                                       "x.csv.partial", "x.csv.partial.journal", "p2.csv.part-0-of-2",
                                       "p2.csv.part-0-of-2.journal", "stop.csv.partial",
                                       "stop.csv.partial.journal", "torn.csv.partial", "torn.csv.partial.journal",
-                                      "bad.csv.partial", "bad.csv.partial.journal"};
+                                      "bad.csv.partial", "bad.csv.partial.journal", "mal.csv", "mal1.csv",
+                                      "mal2.csv", "mal4.csv", "malstop.csv", "malp.csv"};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) remove(path(names[i]));
   return rmdir(dir) == 0 ? 0 : -1;
 }
@@ -460,8 +462,10 @@ static void refused_inputs_say_why(void **state) {
   expect_fail(path("nohead.csv"), out, &o, HEV_ERR_PARSE, "the header needs the columns 'id' and 'base'; 'base' is missing");
   write_file("dup.csv", "id,base,mass_kg,mass_kg\n");
   expect_fail(path("dup.csv"), out, &o, HEV_ERR_PARSE, "column 'mass_kg' is given twice (columns 3 and 4)");
-  write_file("quote.csv", "id,base\na,\"conventional\n");
-  expect_fail(path("quote.csv"), out, &o, HEV_ERR_PARSE, "unterminated quoted field");
+  write_file("quote.csv", "id,b\"ase\na,conventional\n");
+  expect_fail(path("quote.csv"), out, &o, HEV_ERR_PARSE, "quote.csv:1: the header row: a quote in unquoted field 2");
+  write_file("quote.csv", "id,\"base\n");
+  expect_fail(path("quote.csv"), out, &o, HEV_ERR_PARSE, "quote.csv:2: unterminated quoted field");
   write_file("bad.csv", "");
   expect_fail(path("bad.csv"), path("other.csv"), &o, HEV_ERR_PARSE, "empty file, expected a header row");
   hev_fleet_report small = {4, 0, 0, 0, 0, 0, 0, 0};
@@ -495,6 +499,122 @@ static void merge_refusals(void **state) {
   hev_context_destroy(ctx);
 }
 
+/* Malformed lines among good ones: a stray quote, a quoted field over two
+ * lines (good), a field over 64 KiB, a character after a closing quote on
+ * the second line of a quoted field, a quote left open to the end. */
+static void write_malformed_fleet(void) {
+  static const char *const head =
+      "id,base,mass_kg\n"
+      "ok1,conventional,1600\n"
+      "bad\"q,conventional,1600\n"
+      "\"multi\nline\",conventional,1650\n"
+      "ok2,conventional,1700\n"
+      "big,";
+  static const char *const tail =
+      ",1\n"
+      "ok3,conventional,1500\n"
+      "q,\"a\nb\"z,1\n"
+      "ok4,conventional,1600\n"
+      "unterm,\"conventional,1600\n";
+  size_t nh = strlen(head), nbig = 70000, nt = strlen(tail);
+  char *text = malloc(nh + nbig + nt + 1);
+  assert_non_null(text);
+  memcpy(text, head, nh);
+  memset(text + nh, 'y', nbig);
+  memcpy(text + nh + nbig, tail, nt + 1);
+  write_file("mal.csv", text);
+  free(text);
+}
+
+static void run_mal(const char *out, const hev_fleet_options *o, hev_fleet_report *rep) {
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  rep->struct_size = sizeof *rep;
+  int st = hev_fleet_run(ctx, path("mal.csv"), path(out), o, rep);
+  if (st != HEV_OK) fail_msg("hev_fleet_run: %s", hev_last_error(ctx));
+  hev_context_destroy(ctx);
+}
+
+/* Each malformed row is one row with status parse naming its row, its id
+ * when it was read and its lines; the rows after it all run; the same bytes
+ * for any threads and chunks, stopped and resumed, and in parts. */
+static void malformed_lines_fail_their_rows_only(void **state) {
+  (void)state;
+  write_malformed_fleet();
+  hev_fleet_report r1 = {0}, r2 = {0}, r4 = {0};
+  hev_fleet_options o = options(1, 1);
+  run_mal("mal1.csv", &o, &r1);
+  o = options(2, 3);
+  run_mal("mal2.csv", &o, &r2);
+  o = options(4, 0);
+  run_mal("mal4.csv", &o, &r4);
+  assert_same_file(path("mal1.csv"), path("mal2.csv"));
+  assert_same_file(path("mal1.csv"), path("mal4.csv"));
+  assert_int_equal(r1.rows, 9);
+  assert_int_equal(r1.results, 18);
+  assert_int_equal(r1.results_failed, 8);
+  assert_int_equal(r1.first_failed_row, 2);
+
+  char *text = read_file(path("mal1.csv"), NULL);
+  assert_non_null(text);
+  char buf[4096];
+  static const struct {
+    int row;
+    const char *head, *needle;
+  } bad[] = {
+      {2, "2,,,", "row 2, line 3: malformed CSV: a quote in unquoted field 1 (quote the field and double its quotes)"},
+      {5, "5,big,,", "row 5 (id 'big'), line 7: malformed CSV: field 2 is longer than 65536 bytes"},
+      {7, "7,q,,", "row 7 (id 'q'), lines 9-10: malformed CSV: 'z' after the closing quote of field 2"},
+      {9, "9,unterm,,", "row 9 (id 'unterm'), line 12: malformed CSV: quoted field 2 is not closed by the end of the file"},
+  };
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+    for (int k = 0; k < 2; k++) {
+      const char *l = line_of(text, bad[i].row, k ? "hwfet,," : ",us06,", buf, sizeof buf);
+      assert_int_equal(strncmp(l, bad[i].head, strlen(bad[i].head)), 0);
+      CONTAINS(l, ",parse,");
+      CONTAINS(l, bad[i].needle);
+    }
+  static const int good[] = {1, 4, 6, 8};
+  for (size_t i = 0; i < sizeof good / sizeof good[0]; i++)
+    for (int k = 0; k < 2; k++) CONTAINS(line_of(text, good[i], k ? "hwfet,," : ",us06,", buf, sizeof buf), ",ok,,");
+  /* a line break in quotes is data, not a line end to resynchronise at */
+  CONTAINS(text, "\n3,\"multi\nline\",conventional,hwfet,,ok,,");
+  CONTAINS(text, "\n3,\"multi\nline\",conventional,,us06,ok,,");
+  free(text);
+
+  /* stopped after two chunks of 2 rows (the progress count has the bad
+   * rows too), resumed: the same bytes, the bad rows once */
+  o = options(2, 2);
+  stopper s = {0, 3, 0, 0};
+  o.progress = stop_after;
+  o.progress_user = &s;
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  hev_fleet_report rep = {0};
+  rep.struct_size = sizeof rep;
+  assert_int_equal(hev_fleet_run(ctx, path("mal.csv"), path("malstop.csv"), &o, &rep), HEV_ERR_ABORTED);
+  assert_int_equal(s.last_done, 4);
+  assert_int_equal(s.last_total, 9);
+  o.progress = NULL;
+  o.resume = 1;
+  o.jobs = 1;
+  assert_int_equal(hev_fleet_run(ctx, path("mal.csv"), path("malstop.csv"), &o, &rep), HEV_OK);
+  assert_int_equal(rep.rows_resumed, 4);
+  assert_int_equal(rep.results, 10);
+  assert_same_file(path("mal1.csv"), path("malstop.csv"));
+
+  /* two parts joined */
+  o = options(1, 2);
+  o.part_count = 2;
+  for (int32_t part = 0; part < 2; part++) {
+    o.part_index = part;
+    assert_int_equal(hev_fleet_run(ctx, path("mal.csv"), path("malp.csv"), &o, NULL), HEV_OK);
+  }
+  assert_int_equal(hev_fleet_merge(ctx, path("malp.csv"), 2), HEV_OK);
+  assert_same_file(path("mal1.csv"), path("malp.csv"));
+  hev_context_destroy(ctx);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(same_output_for_any_threads_and_chunks),
@@ -506,6 +626,7 @@ int main(void) {
       cmocka_unit_test(allocations_through_the_context),
       cmocka_unit_test(refused_inputs_say_why),
       cmocka_unit_test(merge_refusals),
+      cmocka_unit_test(malformed_lines_fail_their_rows_only),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
