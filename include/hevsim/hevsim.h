@@ -1254,7 +1254,8 @@ typedef struct hev_fleet_report {
  *        hev_last_error() names the file, row and column of a failure
  * \param[in] fleet_path the fleet CSV: `id`, `base` (a preset or a vehicle
  *        file), then one column per parameter key
- * \param[in] out_path the output file (CSV or JSON Lines), written anew
+ * \param[in] out_path the output file (CSV or JSON Lines), written anew;
+ *        neither it nor a file named after it may be the fleet file
  * \param[in] options what to run, on how many threads; not kept
  * \param[out] report what the run did; may be NULL
  * \retval HEV_OK also when rows failed: each failed row has its status and
@@ -1269,7 +1270,9 @@ typedef struct hev_fleet_report {
  *         one of the failed rows instead, and the run goes on
  * \retval HEV_ERR_NOT_FOUND an unknown procedure
  * \retval HEV_ERR_CYCLE a cycle file that is not a valid cycle
- * \retval HEV_ERR_INCONSISTENT a journal of another run (with resume)
+ * \retval HEV_ERR_INCONSISTENT a journal of another run (with resume);
+ *         out_path, or its work file, journal or part file, is the fleet
+ *         file under any name (another spelling, a link): nothing written
  * \retval HEV_ERR_ABORTED progress asked to stop; what was committed is
  *         kept for a resumed run */
 HEV_API int hev_fleet_run(hev_context *ctx, const char *fleet_path, const char *out_path,

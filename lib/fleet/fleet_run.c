@@ -224,6 +224,70 @@ static int read_header(engine *e) {
   return HEV_OK;
 }
 
+/* ------------------------------------------------- output over the input */
+
+/* Whether two paths name one directory entry: the same name in the same
+ * directory (by device and inode, so any spelling of the directory). */
+static int same_entry(const hev__alloc *a, const char *p, const char *q) {
+  const char *names[2] = {p, q};
+  struct stat dirs[2];
+  const char *base[2];
+  for (int k = 0; k < 2; k++) {
+    const char *slash = strrchr(names[k], '/');
+    base[k] = slash ? slash + 1 : names[k];
+    size_t n = slash ? (size_t)(slash - names[k]) : 0;
+    char *dir = hev__malloc(a, n + 2);
+    if (!dir) return 0;
+    if (!slash) memcpy(dir, ".", 2);
+    else if (n == 0) memcpy(dir, "/", 2);
+    else {
+      memcpy(dir, names[k], n);
+      dir[n] = '\0';
+    }
+    int ok = stat(dir, &dirs[k]) == 0;
+    hev__free(a, dir);
+    if (!ok) return 0;
+  }
+  return base[0][0] && strcmp(base[0], base[1]) == 0 && dirs[0].st_dev == dirs[1].st_dev &&
+         dirs[0].st_ino == dirs[1].st_ino;
+}
+
+/* Whether writing or renaming onto path would destroy the fleet file fs
+ * (at fleet): the same file under another name (./x, a link), compared by
+ * device and inode since a string compare misses those; when path does not
+ * exist yet, the same name, or the same entry of the same directory. */
+static int is_fleet_file(const hev__alloc *a, const char *path, const char *fleet, const struct stat *fs) {
+  struct stat sb;
+  if (stat(path, &sb) == 0) return sb.st_dev == fs->st_dev && sb.st_ino == fs->st_ino;
+  return strcmp(path, fleet) == 0 || same_entry(a, path, fleet);
+}
+
+/* Refuse an output, or a file the run makes next to it, that is the fleet file. */
+static int check_outputs(engine *e, const char *out_path) {
+  struct stat fs;
+  if (stat(e->fleet_path, &fs) != 0)
+    return hev__fail(e->err, HEV_ERR_IO, "%s: cannot stat: %s", e->fleet_path, strerror(errno));
+  const struct {
+    const char *what, *path;
+  } files[] = {{"the output", e->paths.out},
+               {e->part_count > 1 ? "its part file" : "its work file", e->paths.work},
+               {"its journal", e->paths.journal},
+               {"its journal's temporary file", e->paths.journal_tmp}};
+  for (size_t k = 0; k < sizeof files / sizeof files[0]; k++)
+    if (is_fleet_file(&e->a, files[k].path, e->fleet_path, &fs)) {
+      if (k == 0)
+        return hev__fail(e->err, HEV_ERR_INCONSISTENT,
+                         "hev_fleet_run: the output %s is the fleet file %s: writing it would destroy the input; "
+                         "choose another output",
+                         out_path, e->fleet_path);
+      return hev__fail(e->err, HEV_ERR_INCONSISTENT,
+                       "hev_fleet_run: for the output %s, %s %s is the fleet file %s: writing it would destroy the "
+                       "input; choose another output",
+                       out_path, files[k].what, files[k].path, e->fleet_path);
+    }
+  return HEV_OK;
+}
+
 /* ------------------------------------------------------------ base cache */
 
 static void bases_clear(engine *e) {
@@ -713,8 +777,6 @@ int hev_fleet_run(hev_context *ctx, const char *fleet_path, const char *out_path
                      (size_t)FLEET_REPORT_V0_SIZE);
   int st = check_options(err, options);
   if (st) return st;
-  if (strcmp(fleet_path, out_path) == 0)
-    return hev__fail(err, HEV_ERR_ARG, "hev_fleet_run: the output %s would overwrite the fleet file", out_path);
 
   engine e;
   memset(&e, 0, sizeof e);
@@ -746,7 +808,8 @@ int hev_fleet_run(hev_context *ctx, const char *fleet_path, const char *out_path
   }
   if (!(st = load_tasks(&e)) && !(st = make_columns(&e)) &&
       !(st = hev__fleet_reader_open(&e.a, err, fleet_path, &e.reader)) && !(st = read_header(&e)) &&
-      !(st = hev__fleet_paths_make(&e.a, err, out_path, e.part_index, e.part_count, &e.paths))) {
+      !(st = hev__fleet_paths_make(&e.a, err, out_path, e.part_index, e.part_count, &e.paths)) &&
+      !(st = check_outputs(&e, out_path))) {
     e.bases = hev__calloc(&e.a, (size_t)BASE_CACHE_MAX + (size_t)e.chunk_rows + 1, sizeof *e.bases);
     e.workers = hev__calloc(&e.a, (size_t)e.jobs, sizeof *e.workers);
     if (!e.bases || !e.workers) st = hev__fail(err, HEV_ERR_NOMEM, "out of memory for %d threads", (int)e.jobs);

@@ -2,7 +2,7 @@
 # the same vehicle; progress lines without a terminal, nothing with
 # --quiet; a run killed (SIGKILL) in the middle and resumed gives the bytes
 # of an uninterrupted run; --part and --merge; a malformed CSV line fails
-# its row only; usage errors.
+# its row only; an output over the fleet file is refused; usage errors.
 include(${CMAKE_CURRENT_LIST_DIR}/helpers/cli_common.cmake)
 
 file(WRITE "${HEV_WORK}/fleet.csv"
@@ -86,6 +86,26 @@ foreach(quiet "" "--quiet")
     "\n2,,,,us06,parse,\"row 2, line 3: malformed CSV: a quote in unquoted field 1 (quote the field and double its quotes)\","
     "\n3,ok2,conventional,,us06,ok,,"
     "\n4,unterm,,,us06,parse,\"row 4 (id 'unterm'), line 5: malformed CSV: quoted field 2 is not closed by the end of the file\",")
+endforeach()
+
+# --- --out naming the fleet file by another spelling, through a link, or
+# by its work file: refused as bad input (3), naming both, the input intact
+file(WRITE "${HEV_WORK}/victim.csv" "id,base\nv1,conventional\n")
+file(CREATE_LINK victim.csv "${HEV_WORK}/victim.link" SYMBOLIC)
+file(WRITE "${HEV_WORK}/v.csv.partial" "id,base\nv1,conventional\n")
+file(SHA256 "${HEV_WORK}/victim.csv" h_victim)
+hev_exec(ov1 3 fleet victim.csv --out ./victim.csv --cycle us06 --quiet)
+hev_contains("--out ./victim.csv" "${ov1_err}"
+             "the output ./victim.csv is the fleet file victim.csv: writing it would destroy the input")
+hev_exec(ov2 3 fleet victim.csv --out victim.link --cycle us06 --quiet)
+hev_contains("--out a link" "${ov2_err}" "the output victim.link is the fleet file victim.csv")
+hev_exec(ov3 3 fleet v.csv.partial --out v.csv --cycle us06 --quiet)
+hev_contains("--out's work file" "${ov3_err}" "for the output v.csv, its work file v.csv.partial is the fleet file")
+foreach(f victim.csv v.csv.partial)
+  file(SHA256 "${HEV_WORK}/${f}" h)
+  if(NOT h STREQUAL h_victim)
+    message(SEND_ERROR "${f}: the fleet file was changed by a refused run")
+  endif()
 endforeach()
 
 # --- killed mid-run (SIGKILL) and resumed: the bytes of an uninterrupted run

@@ -115,7 +115,8 @@ static int teardown(void **state) {
                                       "p2.csv.part-0-of-2.journal", "stop.csv.partial",
                                       "stop.csv.partial.journal", "torn.csv.partial", "torn.csv.partial.journal",
                                       "bad.csv.partial", "bad.csv.partial.journal", "mal.csv", "mal1.csv",
-                                      "mal2.csv", "mal4.csv", "malstop.csv", "malp.csv"};
+                                      "mal2.csv", "mal4.csv", "malstop.csv", "malp.csv", "victim.csv",
+                                      "victim.link", "v.csv.partial", "v.csv.part-1-of-2"};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) remove(path(names[i]));
   return rmdir(dir) == 0 ? 0 : -1;
 }
@@ -416,7 +417,7 @@ static void refused_inputs_say_why(void **state) {
   hev_fleet_options o = options(1, 0);
   expect_fail(NULL, out, &o, HEV_ERR_ARG, "fleet_path must be a file name, got NULL");
   expect_fail(fleet, "", &o, HEV_ERR_ARG, "out_path must be a file name, got \"\"");
-  expect_fail(fleet, fleet, &o, HEV_ERR_ARG, "would overwrite the fleet file");
+  expect_fail(fleet, fleet, &o, HEV_ERR_INCONSISTENT, "is the fleet file");
   expect_fail(fleet, out, NULL, HEV_ERR_ARG, "options must not be NULL");
   o.struct_size = 8;
   expect_fail(fleet, out, &o, HEV_ERR_ARG, "hev_fleet_options: struct_size 8 is smaller than");
@@ -615,6 +616,41 @@ static void malformed_lines_fail_their_rows_only(void **state) {
   hev_context_destroy(ctx);
 }
 
+/* The output, or a file the run makes next to it, naming the fleet file by
+ * another spelling or through a link is refused, and the input is left as
+ * it was. */
+static void output_over_the_fleet_file_is_refused(void **state) {
+  (void)state;
+  static const char *const victim = "id,base\nv1,conventional\n";
+  write_file("victim.csv", victim);
+  assert_int_equal(symlink("victim.csv", path("victim.link")), 0);
+  char fleet[256], dotted[300], linked[256], msg[700];
+  snprintf(fleet, sizeof fleet, "%s", path("victim.csv"));
+  snprintf(dotted, sizeof dotted, "%s/./victim.csv", dir);
+  snprintf(linked, sizeof linked, "%s", path("victim.link"));
+  hev_fleet_options o = options(1, 0);
+  snprintf(msg, sizeof msg, "the output %s is the fleet file %s: writing it would destroy the input", dotted, fleet);
+  expect_fail(fleet, dotted, &o, HEV_ERR_INCONSISTENT, msg);
+  snprintf(msg, sizeof msg, "the output %s is the fleet file %s", linked, fleet);
+  expect_fail(fleet, linked, &o, HEV_ERR_INCONSISTENT, msg);
+  snprintf(msg, sizeof msg, "the output %s is the fleet file %s", fleet, linked);
+  expect_fail(linked, fleet, &o, HEV_ERR_INCONSISTENT, msg);
+  /* the work file and the part file named after the output */
+  write_file("v.csv.partial", victim);
+  expect_fail(path("v.csv.partial"), path("v.csv"), &o, HEV_ERR_INCONSISTENT, "its work file");
+  write_file("v.csv.part-1-of-2", victim);
+  o.part_count = 2;
+  o.part_index = 1;
+  expect_fail(path("v.csv.part-1-of-2"), path("v.csv"), &o, HEV_ERR_INCONSISTENT, "its part file");
+  static const char *const names[] = {"victim.csv", "v.csv.partial", "v.csv.part-1-of-2"};
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+    char *text = read_file(path(names[i]), NULL);
+    assert_non_null(text);
+    assert_string_equal(text, victim);
+    free(text);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(same_output_for_any_threads_and_chunks),
@@ -627,6 +663,7 @@ int main(void) {
       cmocka_unit_test(refused_inputs_say_why),
       cmocka_unit_test(merge_refusals),
       cmocka_unit_test(malformed_lines_fail_their_rows_only),
+      cmocka_unit_test(output_over_the_fleet_file_is_refused),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
