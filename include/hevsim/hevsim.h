@@ -1217,7 +1217,7 @@ typedef struct hev_fleet_options {
   int32_t n_cycles;               /**< entries of cycles */
   int32_t charge_sustaining;      /**< cycles: 1 searches s_const (hev_run_options.charge_sustaining) */
   int32_t jobs;                   /**< threads, 1..1024; 0: one per core (hev_fleet_max_jobs) */
-  int32_t chunk_rows;             /**< rows committed to the output at a time, 1..1000000; 0: 32 per thread
+  int32_t chunk_rows;             /**< rows committed to the output at a time, 1..1000000; 0: 256
                                        (a resumed run takes its journal's) */
   int32_t resume;                 /**< 1: continue from the journal next to the output, if there is one */
   int32_t part_index;             /**< with part_count > 1: this process's part, 0..part_count-1 */
