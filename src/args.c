@@ -75,3 +75,11 @@ int cli_same_file(const char *a, const char *b) {
   /* another spelling of the same file (./x, an absolute path, a link) */
   return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
+
+int cli_is_builtin_cycle(const char *name) {
+  for (int32_t i = 0; i < hev_cycle_builtin_count(); i++) {
+    const char *b = hev_cycle_builtin_name(i);
+    if (b && strcmp(b, name) == 0) return 1;
+  }
+  return 0;
+}

@@ -76,6 +76,8 @@ int cli_whole(const char *text, long *out);
 /* 1 if the paths name one file (the same text, or the same file by
  * another spelling), so that an output never replaces an input. */
 int cli_same_file(const char *a, const char *b);
+/* 1 if name is a built-in cycle's (the commands take it before a file). */
+int cli_is_builtin_cycle(const char *name);
 
 /* Help texts (help.c). cli_help returns 0, or -1 for an unknown command. */
 void cli_print_usage(FILE *out);

@@ -86,6 +86,9 @@ static int parse_args(int argc, char **argv, fleet_args *a) {
   if (a->format && strcmp(a->format, "csv") != 0 && strcmp(a->format, "jsonl") != 0)
     return cli_usage_error("fleet", "--format needs csv or jsonl, got '%s'", a->format);
   if (a->cs && a->n_cycles == 0) return cli_usage_error("fleet", "--cs applies to --cycle runs; none given");
+  for (int k = 0; k < a->n_cycles; k++) /* a cycle file is read, never replaced (a built-in's name is no file) */
+    if (!cli_is_builtin_cycle(a->cycles[k]) && cli_same_file(a->out, a->cycles[k]))
+      return cli_usage_error("fleet", "--out %s would overwrite the cycle file %s", a->out, a->cycles[k]);
   return CLI_OK;
 }
 

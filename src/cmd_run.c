@@ -28,14 +28,6 @@ typedef struct run_args {
   int n_sets;
 } run_args;
 
-static int is_builtin_cycle(const char *name) {
-  for (int32_t i = 0; i < hev_cycle_builtin_count(); i++) {
-    const char *b = hev_cycle_builtin_name(i);
-    if (b && strcmp(b, name) == 0) return 1;
-  }
-  return 0;
-}
-
 static int parse_args(int argc, char **argv, run_args *a) {
   for (int i = 1; i < argc; i++) {
     const char *arg = argv[i];
@@ -108,7 +100,7 @@ static int parse_args(int argc, char **argv, run_args *a) {
     return cli_usage_error("run", "empty --trace file name");
   if (a->trace_path && a->vehicle_file && cli_same_file(a->trace_path, a->vehicle_file))
     return cli_usage_error("run", "--trace %s would overwrite the vehicle file %s", a->trace_path, a->vehicle_file);
-  if (a->trace_path && a->cycle && !is_builtin_cycle(a->cycle) && cli_same_file(a->trace_path, a->cycle))
+  if (a->trace_path && a->cycle && !cli_is_builtin_cycle(a->cycle) && cli_same_file(a->trace_path, a->cycle))
     return cli_usage_error("run", "--trace %s would overwrite the cycle file %s", a->trace_path, a->cycle);
   if (a->cs && a->cd) return cli_usage_error("run", "--cs and --cd exclude each other");
   if (a->procedure && (a->cs || a->cd || a->repeat || a->initial_soc || a->trace_path || a->ice_start))
@@ -166,7 +158,7 @@ static int load_spec(hev_context *ctx, const run_args *a, hev_spec **spec) {
 
 static int load_cycle(hev_context *ctx, const char *name, hev_cycle **cycle) {
   int st;
-  if (is_builtin_cycle(name)) {
+  if (cli_is_builtin_cycle(name)) {
     st = hev_cycle_builtin(ctx, name, cycle);
     if (st != HEV_OK) return cli_report(st, hev_last_error(ctx), NULL);
   } else {
