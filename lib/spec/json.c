@@ -140,6 +140,14 @@ static int set_value(const loader *L, const char *key, json_t *v) {
   return st ? at_key(L, key, st) : HEV_OK;
 }
 
+/* 1 if some key is in group `prefix` (its name begins with prefix and a dot). */
+static int is_group(const char *prefix) {
+  size_t n = strlen(prefix);
+  for (int32_t id = 0; id < HEV__KEY_COUNT; id++)
+    if (strncmp(hev__keys[id].name, prefix, n) == 0 && hev__keys[id].name[n] == '.') return 1;
+  return 0;
+}
+
 static int walk(const loader *L, json_t *obj, const char *prefix) {
   const char *name;
   json_t *v;
@@ -149,7 +157,11 @@ static int walk(const loader *L, json_t *obj, const char *prefix) {
     int len = snprintf(key, sizeof key, "%s%s%s", prefix, *prefix ? "." : "", name);
     if (len < 0 || (size_t)len >= sizeof key)
       return hev__fail(L->err, HEV_ERR_KEY, "%s: key '%s%s' is too long", L->path, prefix, name);
-    int st = json_is_object(v) ? walk(L, v, key) : set_value(L, key, v);
+    int st;
+    if (json_is_object(v) && json_object_size(v) == 0 && !is_group(key))
+      st = set_value(L, key, v); /* sets nothing: a key given an object, or no key at all; either is refused */
+    else
+      st = json_is_object(v) ? walk(L, v, key) : set_value(L, key, v);
     if (st) return st;
   }
   return HEV_OK;
@@ -171,6 +183,7 @@ int hev__spec_load_json(struct hev_spec *s, const char *text, const char *path, 
                         hev__err *err) {
   unsigned char seen[HEV__KEY_COUNT];
   memset(seen, 0, sizeof seen);
+  if (strncmp(text, "\xEF\xBB\xBF", 3) == 0) text += 3; /* a UTF-8 byte-order mark, as the CSV readers skip it */
   loader L = {s, text, path ? path : "<json>", err, depth, seen};
   json_error_t je;
   json_t *root = json_loads(text, JSON_REJECT_DUPLICATES, &je);

@@ -96,6 +96,25 @@ static void bad_values_name_key_value_rule_and_position(void **state) {
 
   assert_int_equal(hev_spec_from_json(ctx, "{\"architecture\": \"series\"}", &s), HEV_ERR_INCONSISTENT);
   CONTAINS(hev_last_error(ctx), "a series drive needs a generator on the ICE shaft");
+
+  /* an empty object sets nothing: refused unless it is a group of keys
+   * (it was accepted for any name, a misspelt group or a key's too) */
+  assert_int_equal(hev_spec_from_json(ctx, "{\"roadlod\": {}}", &s), HEV_ERR_KEY);
+  CONTAINS(hev_last_error(ctx), "1:2: unknown key 'roadlod'");
+  assert_int_equal(hev_spec_from_json(ctx, "{\"mass_kg\": {}}", &s), HEV_ERR_TYPE);
+  CONTAINS(hev_last_error(ctx), "mass_kg: must be a number, got an object");
+  assert_int_equal(hev_spec_from_json(ctx, "{\"gearbox\": {\"ratios\": {}}}", &s), HEV_ERR_TYPE);
+  CONTAINS(hev_last_error(ctx), "gearbox.ratios: must be an array of numbers, got an object");
+  assert_int_equal(hev_spec_from_json(ctx, "{\"x\": {\"y\": {}}}", &s), HEV_ERR_KEY);
+  CONTAINS(hev_last_error(ctx), "unknown key 'x.y'");
+  assert_int_equal(hev_spec_from_json(ctx, "{\"roadload\": {}, \"em\": {\"p2\": {}}}", &s), HEV_OK);
+  hev_spec_destroy(s);
+  /* a UTF-8 byte-order mark is skipped, as the CSV readers skip it; positions
+   * count from after it */
+  assert_int_equal(hev_spec_from_json(ctx, "\xEF\xBB\xBF{\"mass_kg\": 1600}", &s), HEV_OK);
+  hev_spec_destroy(s);
+  assert_int_equal(hev_spec_from_json(ctx, "\xEF\xBB\xBF{\n \"mass_kg\": -3}", &s), HEV_ERR_RANGE);
+  CONTAINS(hev_last_error(ctx), "2:2: mass_kg: must be >= 50, got -3");
 }
 
 static void rules_between_keys(void **state) {
