@@ -324,7 +324,20 @@ static int build(parse_state *st, const char *name, struct hev_cycle **out) {
     c->speed_mps[i] = st->rows[i].x[Q_SPEED] * to_mps;
   }
   if (st->extra == EXTRA_SLOPE) {
-    for (int32_t i = 0; i < st->nrows; i++) c->slope_percent[i] = st->rows[i].x[Q_EXTRA];
+    for (int32_t i = 0; i < st->nrows; i++) {
+      /* each sample as given, before the steps' means, which 1e308 and
+       * -1e308 would pass and two 1e308 overflow */
+      double x = st->rows[i].x[Q_EXTRA];
+      if (!(fabs(x) <= HEV__STEP_MAX_SLOPE_PERCENT)) {
+        char got[40];
+        hev__cycle_fmt_num(got, sizeof got, x);
+        hev__cycle_free(c);
+        return hev__fail(st->err, HEV_ERR_CYCLE, "%s:%ld:%ld (slope_percent): the road slope must stay within +-%g %%, got %s",
+                         st->file, (long)st->rows[i].line, (long)st->q_field[Q_EXTRA] + 1, HEV__STEP_MAX_SLOPE_PERCENT,
+                         got);
+      }
+      c->slope_percent[i] = x;
+    }
     hev__cycle_slopes_from_samples(c);
   } else if (st->extra == EXTRA_ALTITUDE) {
     /* The row array has stride Q_COUNT; the altitude needs its own. Reuse

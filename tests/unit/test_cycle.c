@@ -531,8 +531,10 @@ static const csv_case csv_cases[] = {
      {"err_long_step.csv:3:1 (time_s)", "at most 3600 s", "got 5000"}},
     {"err_acceleration.csv", HEV_ERR_CYCLE,
      {"err_acceleration.csv:3:2 (speed_mps)", "within +-50 m/s^2", "got 60 m/s^2"}},
-    /* step slope = mean of its samples (0 + 300) / 2 */
-    {"err_steep.csv", HEV_ERR_CYCLE, {"err_steep.csv:3:3 (slope_percent)", "within +-100 %", "got 150"}},
+    /* a sample's slope, as given (its step's mean, (0 + 300) / 2, was quoted before) */
+    {"err_steep.csv", HEV_ERR_CYCLE, {"err_steep.csv:3:3 (slope_percent)", "within +-100 %", "got 300"}},
+    /* 1e308 and -1e308: their step's mean is 0 (accepted before) */
+    {"err_steep_samples.csv", HEV_ERR_CYCLE, {"err_steep_samples.csv:2:3 (slope_percent)", "within +-100 %", "got -1e+308"}},
     /* 4.9 m rise over 5 m travelled: 100 * 4.9 / sqrt(25 - 24.01) = 492.4685 % */
     {"err_steep_altitude.csv", HEV_ERR_CYCLE,
      {"err_steep_altitude.csv:3:3 (altitude_m)", "within +-100 %", "got 492.468529477"}},
