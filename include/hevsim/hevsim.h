@@ -1082,7 +1082,8 @@ typedef struct hev_ice_fit_options {
   int32_t n_speed;   /**< grid nodes along speed, 2..64; 0: 10 */
   int32_t n_torque;  /**< grid nodes along torque, 2..64; 0: 10 */
   int32_t reserved;  /**< must be 0 */
-  double smoothness; /**< weight of the second-difference penalty per sample and node, below 1e6; <= 0: 0.001 */
+  double smoothness; /**< weight of the second-difference penalty per sample and node, below 1e6; <= 0: 0.001;
+                          NaN is refused */
 } hev_ice_fit_options;
 
 /** Initialiser of a hev_ice_fit_options: a 10 x 10 grid, smoothness 0.001. */
@@ -1139,8 +1140,9 @@ HEV_API int hev_calibrate_ice_map(hev_spec *spec, int64_t n, const double *speed
 typedef struct hev_battery_fit_options {
   uint32_t struct_size; /**< sizeof(hev_battery_fit_options) of the caller's header (the INIT macro sets it) */
   int32_t n_soc;       /**< SoC nodes of the fitted curves, 2..101; 0: 11 */
-  double initial_soc;  /**< without a measured SoC: the SoC at the first sample; < 0: battery.initial_soc */
-  double smoothness;   /**< weight of the second-difference penalty; <= 0: 0.001 */
+  double initial_soc;  /**< without a measured SoC: the SoC at the first sample, within [0, 1]; < 0:
+                            battery.initial_soc; NaN is refused (with a measured SoC too) */
+  double smoothness;   /**< weight of the second-difference penalty; <= 0: 0.001; NaN is refused */
 } hev_battery_fit_options;
 
 /** Initialiser of a hev_battery_fit_options: 11 nodes, the spec's initial

@@ -1,6 +1,7 @@
 /* Public entry points of the calibration: argument checks, then
  * lib/calibrate; the fitted values go into the spec's keys.
  * SPDX-License-Identifier: BSD-3-Clause */
+#include <math.h>
 #include <string.h>
 
 #include "calibrate/battery_fit.h"
@@ -32,10 +33,11 @@ int hev_calibrate_ice_map(hev_spec *spec, int64_t n, const double *speed_rpm, co
                      HEV__FIT_DEFAULT_NODES, (int)(ns < 2 || ns > HEV__FIT_MAX_NODES ? ns : nt));
   if (options && options->reserved != 0)
     return hev__fail(err, HEV_ERR_ARG, "reserved: must be 0 (HEV_ICE_FIT_OPTIONS_INIT), got %d", (int)options->reserved);
-  double smooth = options && options->smoothness > 0.0 ? options->smoothness : HEV__FIT_DEFAULT_SMOOTHNESS;
-  if (!(smooth < 1e6))
+  /* <= 0 (-inf included) is the documented default; NaN is neither a value nor that */
+  if (options && !(options->smoothness <= 0.0 || options->smoothness < 1e6))
     return hev__fail(err, HEV_ERR_RANGE, "smoothness: must be below 1e6, or <= 0 for %g, got %g",
                      HEV__FIT_DEFAULT_SMOOTHNESS, options->smoothness);
+  double smooth = options && options->smoothness > 0.0 ? options->smoothness : HEV__FIT_DEFAULT_SMOOTHNESS;
   const hev__fuel *fuel = hev__fuel_find(hev__spec_str(spec, HEV__K_FUEL));
   if (!fuel) return hev__fail(err, HEV_ERR_INCONSISTENT, "fuel.type: no fuel data for the unit check");
   hev__fitted_map map;
@@ -100,9 +102,17 @@ int hev_calibrate_battery(hev_spec *spec, int64_t n, const double *time_s, const
   if (ns < 2 || ns > HEV__BFIT_MAX_NODES)
     return hev__fail(err, HEV_ERR_RANGE, "n_soc: must be within [2, %d], or 0 for %d, got %d", HEV__BFIT_MAX_NODES,
                      HEV__BFIT_DEFAULT_NODES, (int)ns);
+  /* NaN is neither an SoC nor the default's "< 0": refused even where a measured SoC leaves it unused */
+  if (options && isnan(options->initial_soc))
+    return hev__fail(err, HEV_ERR_RANGE, "initial_soc: must be within [0, 1], or < 0 for battery.initial_soc, got %g",
+                     options->initial_soc);
   double soc0 = options && options->initial_soc >= 0.0 ? options->initial_soc : hev__spec_num(spec, HEV__K_BAT_SOC0);
   if (!soc && !(soc0 >= 0.0 && soc0 <= 1.0))
-    return hev__fail(err, HEV_ERR_RANGE, "initial_soc: must be within [0, 1], got %g", soc0);
+    return hev__fail(err, HEV_ERR_RANGE, "initial_soc: must be within [0, 1], or < 0 for battery.initial_soc, got %g",
+                     soc0);
+  if (options && isnan(options->smoothness))
+    return hev__fail(err, HEV_ERR_RANGE, "smoothness: must be a number, or <= 0 for %g, got %g",
+                     HEV__FIT_DEFAULT_SMOOTHNESS, options->smoothness);
   double smooth = options && options->smoothness > 0.0 ? options->smoothness : HEV__FIT_DEFAULT_SMOOTHNESS;
   double n_s = hev__spec_num(spec, HEV__K_BAT_SERIES), n_p = hev__spec_num(spec, HEV__K_BAT_PARALLEL);
   double q_As = n_p * hev__spec_num(spec, HEV__K_BAT_CELL_AH) * 3600.0;

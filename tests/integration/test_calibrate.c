@@ -363,6 +363,67 @@ static void battery_recovered(void **state) {
   hev_context_destroy(ctx);
 }
 
+/* 3000 s of pulsed current from SoC 0.7 on spec's pack, the voltage of the
+ * true curves without noise: a time series any option test can fit. */
+typedef struct battery_series {
+  double t[3000], i[3000], v[3000], soc[3000];
+} battery_series;
+
+static void make_battery_series(const hev_spec *spec, battery_series *b) {
+  double n_p, ah;
+  assert_int_equal(hev_spec_get(spec, "battery.cells_parallel", &n_p), HEV_OK);
+  assert_int_equal(hev_spec_get(spec, "battery.cell_capacity_Ah", &ah), HEV_OK);
+  double q = n_p * ah * 3600.0, s = 0.7;
+  for (int k = 0; k < 3000; k++) {
+    b->t[k] = k;
+    b->i[k] = 0.3 * q / 3000.0 + 20.0 * sin(0.05 * k);
+    b->soc[k] = s;
+    b->v[k] = ocv_true(s) - b->i[k] * (b->i[k] >= 0.0 ? r_dis_true(s) : r_chg_true(s));
+    s -= b->i[k] / q;
+  }
+}
+
+/* NaN in an option is refused, naming it: it is neither a value nor the
+ * documented "<= 0" / "< 0" of the default, which -inf still is. */
+static void nan_options_refused(void **state) {
+  (void)state;
+  hev_context *ctx;
+  hev_spec *spec = conventional(&ctx);
+  samples s = make_samples(200, bilinear_fuel, 0.0, 5);
+  hev_ice_fit_options o = HEV_ICE_FIT_OPTIONS_INIT;
+  o.smoothness = NAN;
+  assert_int_equal(hev_calibrate_ice_map(spec, s.n, s.w, s.t, s.f, &o, NULL), HEV_ERR_RANGE);
+  CONTAINS(hev_spec_error(spec), "smoothness: must be below 1e6, or <= 0 for 0.001, got nan");
+  o.smoothness = -INFINITY;
+  int st = hev_calibrate_ice_map(spec, s.n, s.w, s.t, s.f, &o, NULL);
+  assert_true(st == HEV_OK || st == HEV_ERR_UNSUPPORTED);
+  free_samples(&s);
+  hev_spec_destroy(spec);
+  spec = NULL;
+  assert_int_equal(hev_spec_from_preset(ctx, "parallel-full-suv", &spec), HEV_OK);
+  battery_series *b = malloc(sizeof *b);
+  assert_non_null(b);
+  make_battery_series(spec, b);
+  hev_battery_fit_options bo = HEV_BATTERY_FIT_OPTIONS_INIT;
+  bo.initial_soc = NAN;
+  assert_int_equal(hev_calibrate_battery(spec, 3000, b->t, b->i, b->v, NULL, &bo, NULL), HEV_ERR_RANGE);
+  CONTAINS(hev_spec_error(spec), "initial_soc: must be within [0, 1], or < 0 for battery.initial_soc, got nan");
+  assert_int_equal(hev_calibrate_battery(spec, 3000, b->t, b->i, b->v, b->soc, &bo, NULL), HEV_ERR_RANGE);
+  CONTAINS(hev_spec_error(spec), "initial_soc: must be within [0, 1], or < 0 for battery.initial_soc, got nan");
+  bo.initial_soc = -INFINITY; /* battery.initial_soc */
+  bo.smoothness = NAN;
+  assert_int_equal(hev_calibrate_battery(spec, 3000, b->t, b->i, b->v, NULL, &bo, NULL), HEV_ERR_RANGE);
+  CONTAINS(hev_spec_error(spec), "smoothness: must be");
+  CONTAINS(hev_spec_error(spec), "or <= 0 for 0.001, got nan");
+  bo.smoothness = -INFINITY;
+  bo.initial_soc = 0.7;
+  st = hev_calibrate_battery(spec, 3000, b->t, b->i, b->v, NULL, &bo, NULL);
+  if (st != HEV_ERR_UNSUPPORTED && st != HEV_OK) fail_msg("%s", hev_spec_error(spec));
+  free(b);
+  hev_spec_destroy(spec);
+  hev_context_destroy(ctx);
+}
+
 /* simulate a hybrid -> fit its battery to the trace -> simulate: CO2 within 0.5 %. */
 static void battery_round_trip(void **state) {
   (void)state;
@@ -420,6 +481,7 @@ int main(void) {
       cmocka_unit_test(round_trip),
       cmocka_unit_test(refused),
       cmocka_unit_test(battery_recovered),
+      cmocka_unit_test(nan_options_refused),
       cmocka_unit_test(battery_round_trip),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
