@@ -255,8 +255,9 @@ int cmd_calibrate(int argc, char **argv) {
   if (smooth) {
     char *end;
     o.smoothness = bo.smoothness = strtod(smooth, &end);
-    if (end == smooth || *end != '\0' || !(o.smoothness > 0.0))
-      return cli_usage_error("calibrate", "--smoothness needs a number > 0, got '%s'", smooth);
+    /* the library's bound for both fits (hevsim.h); inf would pass a "> 0" test */
+    if (end == smooth || *end != '\0' || !(o.smoothness > 0.0 && o.smoothness < 1e6))
+      return cli_usage_error("calibrate", "--smoothness needs a number > 0 and below 1e6, got '%s'", smooth);
   }
   if (soc0) {
     char *end;

@@ -1142,7 +1142,8 @@ typedef struct hev_battery_fit_options {
   int32_t n_soc;       /**< SoC nodes of the fitted curves, 2..101; 0: 11 */
   double initial_soc;  /**< without a measured SoC: the SoC at the first sample, within [0, 1]; < 0:
                             battery.initial_soc; NaN is refused (with a measured SoC too) */
-  double smoothness;   /**< weight of the second-difference penalty; <= 0: 0.001; NaN is refused */
+  double smoothness;   /**< weight of the second-difference penalty per sample and node, below 1e6 (as the fuel
+                            map's); <= 0: 0.001; NaN is refused */
 } hev_battery_fit_options;
 
 /** Initialiser of a hev_battery_fit_options: 11 nodes, the spec's initial

@@ -10,6 +10,15 @@
 #include "spec/keys.h"
 #include "spec/spec.h"
 
+/* Both fits scale the penalty to the data alike, so one bound serves both.
+ * <= 0 (-inf included) is the documented default; NaN is neither that nor
+ * a value. */
+static int check_smoothness(double smoothness, hev__err *err) {
+  if (smoothness <= 0.0 || smoothness < HEV__FIT_MAX_SMOOTHNESS) return HEV_OK;
+  return hev__fail(err, HEV_ERR_RANGE, "smoothness: must be below %s, or <= 0 for %g, got %g",
+                   HEV__FIT_MAX_SMOOTHNESS_TEXT, HEV__FIT_DEFAULT_SMOOTHNESS, smoothness);
+}
+
 int hev_calibrate_ice_map(hev_spec *spec, int64_t n, const double *speed_rpm, const double *torque_Nm,
                           const double *fuel_g_per_s, const hev_ice_fit_options *options, hev_fit_report *report) {
   if (!spec) return HEV_ERR_ARG;
@@ -33,18 +42,16 @@ int hev_calibrate_ice_map(hev_spec *spec, int64_t n, const double *speed_rpm, co
                      HEV__FIT_DEFAULT_NODES, (int)(ns < 2 || ns > HEV__FIT_MAX_NODES ? ns : nt));
   if (options && options->reserved != 0)
     return hev__fail(err, HEV_ERR_ARG, "reserved: must be 0 (HEV_ICE_FIT_OPTIONS_INIT), got %d", (int)options->reserved);
-  /* <= 0 (-inf included) is the documented default; NaN is neither a value nor that */
-  if (options && !(options->smoothness <= 0.0 || options->smoothness < 1e6))
-    return hev__fail(err, HEV_ERR_RANGE, "smoothness: must be below 1e6, or <= 0 for %g, got %g",
-                     HEV__FIT_DEFAULT_SMOOTHNESS, options->smoothness);
+  int st = options ? check_smoothness(options->smoothness, err) : HEV_OK;
+  if (st) return st;
   double smooth = options && options->smoothness > 0.0 ? options->smoothness : HEV__FIT_DEFAULT_SMOOTHNESS;
   const hev__fuel *fuel = hev__fuel_find(hev__spec_str(spec, HEV__K_FUEL));
   if (!fuel) return hev__fail(err, HEV_ERR_INCONSISTENT, "fuel.type: no fuel data for the unit check");
   hev__fitted_map map;
   hev_fit_report r;
   memset(&r, 0, sizeof r);
-  int st = hev__fit_ice_map(&spec->alloc, n, speed_rpm, torque_Nm, fuel_g_per_s, ns, nt, smooth, fuel->lhv_J_per_g,
-                            &map, &r, err);
+  st = hev__fit_ice_map(&spec->alloc, n, speed_rpm, torque_Nm, fuel_g_per_s, ns, nt, smooth, fuel->lhv_J_per_g,
+                        &map, &r, err);
   if (st) return st;
   /* Checked against the keys' ranges before any is set, so that a refusal
    * leaves the spec as it was (its map included). */
@@ -110,9 +117,8 @@ int hev_calibrate_battery(hev_spec *spec, int64_t n, const double *time_s, const
   if (!soc && !(soc0 >= 0.0 && soc0 <= 1.0))
     return hev__fail(err, HEV_ERR_RANGE, "initial_soc: must be within [0, 1], or < 0 for battery.initial_soc, got %g",
                      soc0);
-  if (options && isnan(options->smoothness))
-    return hev__fail(err, HEV_ERR_RANGE, "smoothness: must be a number, or <= 0 for %g, got %g",
-                     HEV__FIT_DEFAULT_SMOOTHNESS, options->smoothness);
+  int st = options ? check_smoothness(options->smoothness, err) : HEV_OK;
+  if (st) return st;
   double smooth = options && options->smoothness > 0.0 ? options->smoothness : HEV__FIT_DEFAULT_SMOOTHNESS;
   double n_s = hev__spec_num(spec, HEV__K_BAT_SERIES), n_p = hev__spec_num(spec, HEV__K_BAT_PARALLEL);
   double q_As = n_p * hev__spec_num(spec, HEV__K_BAT_CELL_AH) * 3600.0;
@@ -120,8 +126,8 @@ int hev_calibrate_battery(hev_spec *spec, int64_t n, const double *time_s, const
   hev__fitted_battery b;
   hev_fit_report r;
   memset(&r, 0, sizeof r);
-  int st = hev__fit_battery(&spec->alloc, n, time_s, current_A, voltage_V, soc, soc0, q_As,
-                            hev__spec_num(spec, HEV__K_BAT_COULOMB), ns, smooth, &b, &r, err);
+  st = hev__fit_battery(&spec->alloc, n, time_s, current_A, voltage_V, soc, soc0, q_As,
+                        hev__spec_num(spec, HEV__K_BAT_COULOMB), ns, smooth, &b, &r, err);
   if (st) return st;
   /* the keys hold cell values: pack OCV / n_s, pack R0 n_p / (n_s r0_factor) */
   for (int32_t j = 0; j < ns; j++) {

@@ -12,6 +12,13 @@
 #define HEV__FIT_DEFAULT_NODES 10
 #define HEV__FIT_MAX_NODES 64
 #define HEV__FIT_DEFAULT_SMOOTHNESS 1e-3
+/* Bound of the smoothness, both fits (docs/calibration.md): lambda =
+ * smoothness x samples / nodes makes it the penalty's weight relative to the
+ * data's at a node. At 1e6 the curves' second differences are down to the
+ * values' rounding; beyond, smoothing gains nothing and the data's share of
+ * the normal equations is lost to rounding (inf: NaN, a failed solve). */
+#define HEV__FIT_MAX_SMOOTHNESS 1e6
+#define HEV__FIT_MAX_SMOOTHNESS_TEXT "1e6" /* for messages */
 /* Weight of the first differences, relative to the smoothness penalty:
  * they only decide what neither the data nor the second differences do. */
 #define HEV__FIT_FLAT_WEIGHT 1e-8

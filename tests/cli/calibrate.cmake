@@ -59,3 +59,13 @@ hev_exec(bv 3 calibrate battery no_voltage.csv)
 hev_contains("calibrate battery header" "${bv_err}" "the header has no column voltage_V (it needs time_s, current_A, voltage_V)")
 hev_exec(bs 2 calibrate ice "${FIX}/ice_samples.csv" --initial-soc 0.5)
 hev_contains("calibrate ice --initial-soc" "${bs_err}" "--initial-soc needs a number within [0, 1] (battery only)")
+
+# --smoothness: a number > 0 below the library's 1e6, for either fit; inf
+# would pass "> 0" and end in a failed solve.
+foreach(v inf 1e300 1e6 nan 0)
+  hev_exec(sm 2 calibrate battery "${FIX}/battery_samples.csv" --smoothness ${v})
+  hev_contains("calibrate battery --smoothness ${v}" "${sm_err}" "--smoothness needs a number > 0 and below 1e6, got '${v}'")
+endforeach()
+hev_exec(smi 2 calibrate ice "${FIX}/ice_samples.csv" --smoothness inf)
+hev_contains("calibrate ice --smoothness inf" "${smi_err}" "--smoothness needs a number > 0 and below 1e6, got 'inf'")
+hev_exec(smk 0 calibrate battery "${FIX}/battery_samples.csv" --smoothness 9.9e5 --grid 5)

@@ -424,6 +424,39 @@ static void nan_options_refused(void **state) {
   hev_context_destroy(ctx);
 }
 
+/* The battery fit's smoothness has the fuel map's bound: beyond it the
+ * penalty swamps the data in the normal equations (inf: no solve at all). */
+static void battery_smoothness_bounded(void **state) {
+  (void)state;
+  hev_context *ctx;
+  hev_spec *spec = NULL;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  assert_int_equal(hev_spec_from_preset(ctx, "parallel-full-suv", &spec), HEV_OK);
+  battery_series *b = malloc(sizeof *b);
+  assert_non_null(b);
+  make_battery_series(spec, b);
+  hev_battery_fit_options o = HEV_BATTERY_FIT_OPTIONS_INIT;
+  const double refused_values[3] = {INFINITY, 1e300, 1e6};
+  const char *const texts[3] = {"got inf", "got 1e+300", "got 1e+06"};
+  for (int k = 0; k < 3; k++) {
+    o.smoothness = refused_values[k];
+    assert_int_equal(hev_calibrate_battery(spec, 3000, b->t, b->i, b->v, b->soc, &o, NULL), HEV_ERR_RANGE);
+    CONTAINS(hev_spec_error(spec), "smoothness: must be below 1e6, or <= 0 for 0.001");
+    CONTAINS(hev_spec_error(spec), texts[k]);
+  }
+  o.smoothness = 9.9e5; /* the curves straight in SoC, the data still fitted */
+  hev_fit_report r = {0};
+  r.struct_size = sizeof r;
+  int st = hev_calibrate_battery(spec, 3000, b->t, b->i, b->v, b->soc, &o, &r);
+  if (st != HEV_ERR_UNSUPPORTED) {
+    if (st) fail_msg("%s", hev_spec_error(spec));
+    assert_true(isfinite(r.rms_residual) && r.rms_residual < 1.0);
+  }
+  free(b);
+  hev_spec_destroy(spec);
+  hev_context_destroy(ctx);
+}
+
 /* simulate a hybrid -> fit its battery to the trace -> simulate: CO2 within 0.5 %. */
 static void battery_round_trip(void **state) {
   (void)state;
@@ -482,6 +515,7 @@ int main(void) {
       cmocka_unit_test(refused),
       cmocka_unit_test(battery_recovered),
       cmocka_unit_test(nan_options_refused),
+      cmocka_unit_test(battery_smoothness_bounded),
       cmocka_unit_test(battery_round_trip),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
