@@ -266,20 +266,31 @@ int cmd_calibrate(int argc, char **argv) {
       return cli_usage_error("calibrate", "--initial-soc needs a number within [0, 1] (battery only), got '%s'", soc0);
   }
   table t;
-  int rc = read_table(file, battery ? &k_battery : &k_ice, &t);
+  memset(&t, 0, sizeof t);
   hev_context *ctx = NULL;
   hev_spec *spec = NULL;
-  if (rc) goto done;
+  int rc = CLI_OK;
   if (hev_context_create(NULL, &ctx) != HEV_OK) {
     rc = cli_report(HEV_ERR_NOMEM, NULL, NULL);
     goto done;
   }
-  int st = vehicle ? hev_spec_from_file(ctx, vehicle, &spec)
-                   : hev_spec_from_preset(ctx, preset ? preset : battery ? "parallel-full-suv" : "conventional", &spec);
+  if (!vehicle && !preset) preset = battery ? "parallel-full-suv" : "conventional";
+  int st = vehicle ? hev_spec_from_file(ctx, vehicle, &spec) : hev_spec_from_preset(ctx, preset, &spec);
   if (st) {
     rc = cli_report(st, hev_last_error(ctx), vehicle);
     goto done;
   }
+  /* before the samples are read: the vehicle, not the file, is at fault
+   * (the library refuses it too, but would be reported against the file) */
+  double kwh = 0.0;
+  if (battery && hev_spec_get(spec, "battery.energy_kWh", &kwh) == HEV_OK && !(kwh > 0.0)) {
+    cli_error("%s%s: the vehicle has no traction battery (battery.energy_kWh is 0): a battery fit needs a hybrid's "
+              "pack (--preset or --vehicle)",
+              vehicle ? "" : "preset ", vehicle ? vehicle : preset);
+    rc = CLI_INPUT;
+    goto done;
+  }
+  if ((rc = read_table(file, battery ? &k_battery : &k_ice, &t))) goto done;
   hev_fit_report r = {0};
   r.struct_size = sizeof r;
   st = battery ? hev_calibrate_battery(spec, t.n, t.v[0], t.v[1], t.v[2], t.col[3] >= 0 ? t.v[3] : NULL, &bo, &r)

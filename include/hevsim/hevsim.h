@@ -1174,8 +1174,9 @@ typedef struct hev_battery_fit_options {
  *         struct_size below the first published size
  * \retval HEV_ERR_RANGE an option or a sample out of its range, a fitted
  *         value beyond its key's range (a unit mistake)
- * \retval HEV_ERR_INCONSISTENT too few samples, too little SoC span, no
- *         current excitation, an integrated SoC outside [0, 1]
+ * \retval HEV_ERR_INCONSISTENT the vehicle has no traction battery
+ *         (battery.energy_kWh is 0), too few samples, too little SoC span,
+ *         no current excitation, an integrated SoC outside [0, 1]
  * \retval HEV_ERR_NOMEM
  * \retval HEV_ERR_UNSUPPORTED a build without KLU
  * \retval HEV_ERR_SIMULATION the solve failed

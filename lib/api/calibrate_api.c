@@ -8,6 +8,7 @@
 #include "calibrate/ice_map.h"
 #include "model/fuel.h"
 #include "spec/keys.h"
+#include "spec/params.h"
 #include "spec/spec.h"
 
 /* Both fits scale the penalty to the data alike, so one bound serves both.
@@ -105,6 +106,12 @@ int hev_calibrate_battery(hev_spec *spec, int64_t n, const double *time_s, const
   if (report && hev__check_struct_size(report->struct_size, HEV__FIT_REPORT_V0_SIZE))
     return hev__fail(err, HEV_ERR_ARG, "hev_fit_report: struct_size %u is smaller than %zu", report->struct_size,
                      (size_t)HEV__FIT_REPORT_V0_SIZE);
+  /* Without a pack the capacity is 0 (an integrated SoC runs off to inf) and
+   * the curves would be keys the spec's validation refuses: said up front. */
+  if (!hev__spec_has_battery(spec))
+    return hev__fail(err, HEV_ERR_INCONSISTENT,
+                     "the vehicle has no traction battery (battery.energy_kWh is 0): there is no pack whose curves "
+                     "to fit");
   int32_t ns = options && options->n_soc ? options->n_soc : HEV__BFIT_DEFAULT_NODES;
   if (ns < 2 || ns > HEV__BFIT_MAX_NODES)
     return hev__fail(err, HEV_ERR_RANGE, "n_soc: must be within [2, %d], or 0 for %d, got %d", HEV__BFIT_MAX_NODES,

@@ -69,3 +69,19 @@ endforeach()
 hev_exec(smi 2 calibrate ice "${FIX}/ice_samples.csv" --smoothness inf)
 hev_contains("calibrate ice --smoothness inf" "${smi_err}" "--smoothness needs a number > 0 and below 1e6, got 'inf'")
 hev_exec(smk 0 calibrate battery "${FIX}/battery_samples.csv" --smoothness 9.9e5 --grid 5)
+
+# A battery fit on a vehicle without a traction battery: refused before the
+# samples are read, naming the vehicle and the key (with or without a soc
+# column: not a sign hint, not a fragment the vehicle would refuse).
+file(WRITE "${HEV_WORK}/bat_soc.csv" "time_s,current_A,voltage_V,soc\n0,10,260,0.6\n1,-10,262,0.6\n")
+foreach(f "${FIX}/battery_samples.csv" bat_soc.csv)
+  hev_exec(nb 3 calibrate battery "${f}" --preset conventional)
+  hev_contains("calibrate battery --preset conventional" "${nb_err}"
+               "preset conventional: the vehicle has no traction battery (battery.energy_kWh is 0)")
+  if(NOT nb_out STREQUAL "")
+    message(SEND_ERROR "calibrate battery --preset conventional printed a fragment:\n${nb_out}")
+  endif()
+endforeach()
+hev_exec(nv 3 calibrate battery "${FIX}/battery_samples.csv" --vehicle "${FIX}/vehicle_ok.json")
+hev_contains("calibrate battery --vehicle (conventional)" "${nv_err}"
+             "vehicle_ok.json: the vehicle has no traction battery (battery.energy_kWh is 0)")

@@ -457,6 +457,32 @@ static void battery_smoothness_bounded(void **state) {
   hev_context_destroy(ctx);
 }
 
+/* A vehicle without a traction battery has no pack to fit: refused up front,
+ * with the key that says so, not as a sign mistake of the current (its
+ * capacity is 0) nor with curves its spec would refuse (SoC measured). */
+static void battery_fit_needs_a_battery(void **state) {
+  (void)state;
+  hev_context *ctx;
+  hev_spec *hybrid = NULL;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  assert_int_equal(hev_spec_from_preset(ctx, "parallel-full-suv", &hybrid), HEV_OK);
+  battery_series *b = malloc(sizeof *b);
+  assert_non_null(b);
+  make_battery_series(hybrid, b);
+  hev_spec *spec = conventional(&ctx);
+  for (int measured = 0; measured < 2; measured++) {
+    assert_int_equal(hev_calibrate_battery(spec, 3000, b->t, b->i, b->v, measured ? b->soc : NULL, NULL, NULL),
+                     HEV_ERR_INCONSISTENT);
+    CONTAINS(hev_spec_error(spec), "the vehicle has no traction battery (battery.energy_kWh is 0)");
+    assert_false(hev_spec_is_set(spec, "battery.ocv.soc"));
+  }
+  assert_int_equal(hev_spec_validate(spec), HEV_OK);
+  free(b);
+  hev_spec_destroy(spec);
+  hev_spec_destroy(hybrid);
+  hev_context_destroy(ctx);
+}
+
 /* simulate a hybrid -> fit its battery to the trace -> simulate: CO2 within 0.5 %. */
 static void battery_round_trip(void **state) {
   (void)state;
@@ -516,6 +542,7 @@ int main(void) {
       cmocka_unit_test(battery_recovered),
       cmocka_unit_test(nan_options_refused),
       cmocka_unit_test(battery_smoothness_bounded),
+      cmocka_unit_test(battery_fit_needs_a_battery),
       cmocka_unit_test(battery_round_trip),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
