@@ -1,8 +1,9 @@
 /* hevsim calibrate ice|battery FILE.csv: fit the fuel map
  * (hev_calibrate_ice_map) or the battery's curves (hev_calibrate_battery)
  * to measured samples and print them as a vehicle-file fragment. The CSV is
- * read with libcsv: a header row naming the columns (others are ignored),
- * then one sample a row.
+ * read with libcsv in strict mode, as the cycle and fleet readers read
+ * theirs: a header row naming the columns (others are ignored), then one
+ * sample a row, each with the header's number of fields.
  * SPDX-License-Identifier: BSD-3-Clause */
 #include <csv.h>
 #include <errno.h>
@@ -26,21 +27,30 @@ typedef struct columns {
 static const columns k_ice = {3, 3, {"speed_rpm", "torque_Nm", "fuel_g_per_s"}, "speed_rpm, torque_Nm, fuel_g_per_s"};
 static const columns k_battery = {4, 3, {"time_s", "current_A", "voltage_V", "soc"}, "time_s, current_A, voltage_V"};
 
+/* A number's text: longer is no number this command reads. */
+#define NUMBER_MAX 128
+/* A value quoted in a message. */
+#define TEXT_MAX 48
+
 typedef struct table {
   const char *path;
   const columns *cols;
-  long line;        /* current line, 1-based */
-  int field;        /* field of the current row */
+  long line;         /* physical line being fed, 1-based */
+  long row_line;     /* line on which the current row started */
+  long header_line;
+  int in_row;        /* the current row has begun (a quoted field may span lines) */
+  int in_quote;      /* inside a quoted field at the end of the last line fed */
+  int field;         /* field of the current row */
+  int n_header;      /* fields of the header row */
   int col[MAX_COLS]; /* field index of each wanted column, -1 if absent */
   int header_done;
-  int failed;       /* a message was reported */
+  int failed;        /* a message was reported */
   double row[MAX_COLS];
-  int got;          /* wanted fields seen in this row */
-  int present;      /* columns the header has */
   double *v[MAX_COLS];
   long n, cap;
 } table;
 
+/* Messages as the cycle reader's: "FILE:LINE[:FIELD (column)]: rule". */
 static void fail(table *t, const char *fmt, ...) CLI_PRINTF(2, 3);
 static void fail(table *t, const char *fmt, ...) {
   if (t->failed) return;
@@ -50,70 +60,149 @@ static void fail(table *t, const char *fmt, ...) {
   va_start(ap, fmt);
   vsnprintf(msg, sizeof msg, fmt, ap);
   va_end(ap);
-  cli_error("%s: line %ld: %s", t->path, t->line, msg);
+  cli_error("%s:%s", t->path, msg);
+}
+
+/* What strtod reads beyond decimal notation (hexadecimal, blanks inside
+ * quotes) is refused, as by the cycle reader; inf and nan are refused first,
+ * as not finite. The tool uses the public API only, which has no number
+ * parser to share; its C locale (it never calls setlocale) reads '.'. */
+static int is_decimal_char(char ch) {
+  return (ch >= '0' && ch <= '9') || ch == '.' || ch == '+' || ch == '-' || ch == 'e' || ch == 'E';
+}
+
+static void header_field(table *t, const char *s, size_t len) {
+  for (int c = 0; c < t->cols->n; c++) {
+    const char *name = t->cols->names[c];
+    if (strlen(name) != len || memcmp(name, s, len) != 0) continue;
+    if (t->col[c] >= 0) /* the later would silently win over the earlier */
+      fail(t, "%ld:%d (%s): duplicate column, also field %d", t->row_line, t->field + 1, name, t->col[c] + 1);
+    else
+      t->col[c] = t->field;
+  }
+}
+
+static void data_field(table *t, const char *s, size_t len) {
+  for (int c = 0; c < t->cols->n; c++) {
+    if (t->col[c] != t->field) continue;
+    const char *name = t->cols->names[c];
+    char text[TEXT_MAX];
+    size_t shown = len < TEXT_MAX ? len : TEXT_MAX - 1;
+    memcpy(text, s, shown);
+    text[shown] = '\0';
+    const char *more = len > shown ? "..." : "";
+    if (len == 0) {
+      fail(t, "%ld:%d (%s): empty field, expected a number", t->row_line, t->field + 1, name);
+      return;
+    }
+    if (len >= NUMBER_MAX) {
+      fail(t, "%ld:%d (%s): field of %zu bytes, longer than a number this command reads (%d)", t->row_line,
+           t->field + 1, name, len, NUMBER_MAX - 1);
+      return;
+    }
+    char num[NUMBER_MAX];
+    memcpy(num, s, len);
+    num[len] = '\0';
+    int plain = 1;
+    for (size_t j = 0; plain && j < len; j++) plain = is_decimal_char(s[j]); /* a NUL byte too */
+    char *end;
+    double x = strtod(num, &end);
+    if (end == num || *end != '\0') {
+      fail(t, "%ld:%d (%s): not a number: '%s'%s", t->row_line, t->field + 1, name, text, more);
+      return;
+    }
+    if (!isfinite(x)) { /* "nan", "inf", or 1e999, which overflows */
+      fail(t, "%ld:%d (%s): value must be a finite number, got %s", t->row_line, t->field + 1, name, text);
+      return;
+    }
+    if (!plain) {
+      fail(t, "%ld:%d (%s): not a decimal number: '%s'", t->row_line, t->field + 1, name, text);
+      return;
+    }
+    t->row[c] = x;
+  }
 }
 
 static void on_field(void *s, size_t len, void *data) {
   table *t = data;
-  char text[128];
-  if (len >= sizeof text) {
-    fail(t, "field %d is %zu characters long: not a number this command reads (at most %zu)", t->field + 1, len,
-         sizeof text - 1);
-    len = 0;
-  }
-  memcpy(text, s, len);
-  text[len] = '\0';
-  if (!t->header_done) {
-    for (int c = 0; c < t->cols->n; c++)
-      if (strcmp(text, t->cols->names[c]) == 0) t->col[c] = t->field;
-  } else {
-    for (int c = 0; c < t->cols->n; c++)
-      if (t->col[c] == t->field) {
-        char *end;
-        errno = 0;
-        double x = strtod(text, &end);
-        if (end == text || *end != '\0' || errno == ERANGE || !isfinite(x))
-          fail(t, "%s: '%s' is not a finite number", t->cols->names[c], text);
-        t->row[c] = x;
-        t->got++;
-      }
-  }
+  if (t->failed) return;
+  if (t->header_done) data_field(t, s, len);
+  else header_field(t, s, len);
   t->field++;
+}
+
+static void header_end(table *t) {
+  t->header_done = 1;
+  t->header_line = t->row_line;
+  t->n_header = t->field;
+  for (int c = 0; c < t->cols->n_required; c++)
+    if (t->col[c] < 0) {
+      fail(t, "%ld: the header has no column %s (it needs %s)", t->row_line, t->cols->names[c], t->cols->needs);
+      return;
+    }
+}
+
+static void data_end(table *t) {
+  /* a field too many or too few is a shifted row, whichever columns are read */
+  if (t->field > t->n_header) {
+    fail(t, "%ld:%d: expected %d fields (as the header on line %ld), got %d", t->row_line, t->n_header + 1,
+         t->n_header, t->header_line, t->field);
+    return;
+  }
+  if (t->field < t->n_header) {
+    fail(t, "%ld:%d: missing field; expected %d fields (as the header on line %ld), got %d", t->row_line,
+         t->field + 1, t->n_header, t->header_line, t->field);
+    return;
+  }
+  if (t->n == t->cap) {
+    long cap = t->cap ? 2 * t->cap : 1024;
+    for (int c = 0; c < t->cols->n; c++) {
+      double *p = realloc(t->v[c], sizeof(double) * (size_t)cap);
+      if (!p) {
+        fail(t, "%ld: out of memory for %ld samples", t->row_line, cap);
+        return;
+      }
+      t->v[c] = p;
+    }
+    t->cap = cap;
+  }
+  for (int c = 0; c < t->cols->n; c++) t->v[c][t->n] = t->row[c];
+  t->n++;
 }
 
 static void on_row(int ch, void *data) {
   (void)ch;
   table *t = data;
-  if (!t->header_done) {
-    t->header_done = 1;
-    for (int c = 0; c < t->cols->n; c++) {
-      if (t->col[c] >= 0) t->present++;
-      else if (c < t->cols->n_required)
-        fail(t, "the header has no column %s (it needs %s)", t->cols->names[c], t->cols->needs);
-    }
-  } else if (!t->failed) {
-    if (t->got != t->present) {
-      fail(t, "a short row (it needs a value in each of its %d columns: %s)", t->present, t->cols->needs);
-    } else {
-      if (t->n == t->cap) {
-        long cap = t->cap ? 2 * t->cap : 1024;
-        for (int c = 0; c < t->cols->n; c++) {
-          double *p = realloc(t->v[c], sizeof(double) * (size_t)cap);
-          if (!p) {
-            fail(t, "out of memory");
-            return;
-          }
-          t->v[c] = p;
-        }
-        t->cap = cap;
-      }
-      for (int c = 0; c < t->cols->n; c++) t->v[c][t->n] = t->row[c];
-      t->n++;
-    }
-  }
-  t->line++;
+  if (t->failed) return;
+  if (t->header_done) data_end(t);
+  else header_end(t);
   t->field = 0;
-  t->got = 0;
+  t->in_row = 0;
+}
+
+/* Feed one block to libcsv a line at a time, so that messages give the
+ * physical line on which a row starts: blank lines are skipped by libcsv,
+ * and a quoted field may hold line breaks (in strict mode every quote
+ * belongs to a quoted field, so their parity says whether a line ends
+ * inside one). */
+static void feed(table *t, struct csv_parser *p, const char *buf, size_t n) {
+  while (n > 0 && !t->failed) {
+    const char *nl = memchr(buf, '\n', n);
+    size_t len = nl ? (size_t)(nl - buf) + 1 : n;
+    int blank = 1, quotes = 0;
+    for (size_t j = 0; j < len; j++) {
+      blank &= buf[j] == ' ' || buf[j] == '\t' || buf[j] == '\r' || buf[j] == '\n';
+      quotes += buf[j] == '"';
+    }
+    if (!t->in_row && !blank) t->row_line = t->line, t->in_row = 1;
+    t->in_quote ^= quotes & 1;
+    if (csv_parse(p, buf, len, on_field, on_row, t) != len)
+      fail(t, "%ld: malformed CSV: %s", t->line, csv_strerror(csv_error(p)));
+    if (!t->in_quote && nl) t->in_row = 0; /* the row, if any, ended with the line */
+    if (nl) t->line++;
+    buf += len;
+    n -= len;
+  }
 }
 
 /* Read the samples; 0, or an exit code after reporting. */
@@ -121,7 +210,7 @@ static int read_table(const char *path, const columns *cols, table *t) {
   memset(t, 0, sizeof *t);
   t->path = path;
   t->cols = cols;
-  t->line = 1;
+  t->line = t->row_line = 1;
   for (int c = 0; c < MAX_COLS; c++) t->col[c] = -1;
   FILE *f = fopen(path, "rb");
   if (!f) {
@@ -129,23 +218,27 @@ static int read_table(const char *path, const columns *cols, table *t) {
     return CLI_INPUT;
   }
   struct csv_parser p;
-  if (csv_init(&p, CSV_APPEND_NULL) != 0) {
+  if (csv_init(&p, CSV_STRICT | CSV_STRICT_FINI) != 0) {
     fclose(f);
     cli_error("out of memory");
     return CLI_INTERNAL;
   }
   char buf[65536];
   size_t got;
-  while (!t->failed && (got = fread(buf, 1, sizeof buf, f)) > 0)
-    if (csv_parse(&p, buf, got, on_field, on_row, t) != got) {
-      fail(t, "malformed CSV: %s", csv_strerror(csv_error(&p)));
-      break;
-    }
-  if (!t->failed) csv_fini(&p, on_field, on_row, t);
+  int first = 1;
+  while (!t->failed && (got = fread(buf, 1, sizeof buf, f)) > 0) {
+    const char *s = buf;
+    /* a UTF-8 byte-order mark is not part of the first column's name */
+    if (first && got >= 3 && memcmp(s, "\xEF\xBB\xBF", 3) == 0) s += 3, got -= 3;
+    first = 0;
+    feed(t, &p, s, got);
+  }
+  if (!t->failed && ferror(f)) fail(t, " read error: %s", strerror(errno));
+  if (!t->failed && csv_fini(&p, on_field, on_row, t) != 0) fail(t, "%ld: unterminated quoted field", t->row_line);
   csv_free(&p);
   fclose(f);
-  if (!t->failed && !t->header_done) fail(t, "the file is empty");
-  if (!t->failed && t->n == 0) fail(t, "no samples after the header");
+  if (!t->failed && !t->header_done) fail(t, "1: empty file, expected a header row naming the columns");
+  if (!t->failed && t->n == 0) fail(t, "%ld: no samples after the header", t->header_line);
   return t->failed ? CLI_INPUT : CLI_OK;
 }
 

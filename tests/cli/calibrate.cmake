@@ -33,10 +33,10 @@ hev_exec(m 3 calibrate ice "${HEV_WORK}/missing.csv")
 hev_contains("calibrate missing file" "${m_err}" "missing.csv" "cannot open")
 file(WRITE "${HEV_WORK}/no_fuel.csv" "speed_rpm,torque_Nm\n1000,50\n")
 hev_exec(h 3 calibrate ice no_fuel.csv)
-hev_contains("calibrate header" "${h_err}" "no_fuel.csv: line 1: the header has no column fuel_g_per_s")
+hev_contains("calibrate header" "${h_err}" "no_fuel.csv:1: the header has no column fuel_g_per_s")
 file(WRITE "${HEV_WORK}/bad_number.csv" "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\n1200,abc,1.3\n")
 hev_exec(b 3 calibrate ice bad_number.csv)
-hev_contains("calibrate bad number" "${b_err}" "bad_number.csv: line 3: torque_Nm: 'abc' is not a finite number")
+hev_contains("calibrate bad number" "${b_err}" "bad_number.csv:3:2 (torque_Nm): not a number: 'abc'")
 file(WRITE "${HEV_WORK}/few.csv" "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\n2000,80,2.0\n")
 hev_exec(f 3 calibrate ice few.csv)
 hev_contains("calibrate too few" "${f_err}" "2 samples are too few for a 10 x 10 grid")
@@ -85,3 +85,39 @@ endforeach()
 hev_exec(nv 3 calibrate battery "${FIX}/battery_samples.csv" --vehicle "${FIX}/vehicle_ok.json")
 hev_contains("calibrate battery --vehicle (conventional)" "${nv_err}"
              "vehicle_ok.json: the vehicle has no traction battery (battery.energy_kWh is 0)")
+
+# The samples' CSV is read as strictly as a cycle or fleet file, with
+# messages "FILE:LINE[:FIELD (column)]: rule" on physical lines.
+set(ice_hdr "speed_rpm,torque_Nm,fuel_g_per_s")
+# a UTF-8 byte-order mark before the first column's name
+hev_exec(bom 0 calibrate ice "${FIX}/ice_samples_bom.csv" --grid 3)
+hev_matches("calibrate BOM" "${bom_err}" "^hevsim: fit: 12 samples, 3 x 3 nodes")
+# a column given twice: the later would silently win
+file(WRITE "${HEV_WORK}/dup.csv" "${ice_hdr},speed_rpm\n1000,50,1.2,0\n")
+hev_exec(dup 3 calibrate ice dup.csv)
+hev_contains("calibrate duplicate column" "${dup_err}" "dup.csv:1:4 (speed_rpm): duplicate column, also field 1")
+# what strtod reads beyond decimal notation
+file(WRITE "${HEV_WORK}/hex.csv" "${ice_hdr}\n1000,50,1.2\n0x10,50,1.2\n")
+hev_exec(hex 3 calibrate ice hex.csv)
+hev_contains("calibrate hexadecimal" "${hex_err}" "hex.csv:3:1 (speed_rpm): not a decimal number: '0x10'")
+file(WRITE "${HEV_WORK}/inf.csv" "time_s,current_A,voltage_V\n0,1,260\n1,inf,260\n")
+hev_exec(inf 3 calibrate battery inf.csv)
+hev_contains("calibrate inf" "${inf_err}" "inf.csv:3:2 (current_A): value must be a finite number, got inf")
+# a row of more or fewer fields than the header
+file(WRITE "${HEV_WORK}/extra.csv" "${ice_hdr}\n1000,50,1.2\n1100,50,1.3,99,99\n")
+hev_exec(ex 3 calibrate ice extra.csv)
+hev_contains("calibrate extra fields" "${ex_err}" "extra.csv:3:4: expected 3 fields (as the header on line 1), got 5")
+file(WRITE "${HEV_WORK}/short.csv" "time_s,${ice_hdr}\n0,1000,50,1.2\n1,1000,50\n")
+hev_exec(sh 3 calibrate ice short.csv)
+hev_contains("calibrate missing field" "${sh_err}"
+             "short.csv:3:4: missing field; expected 4 fields (as the header on line 1), got 3")
+# physical lines: blank lines, and a quoted field over two lines, counted
+file(WRITE "${HEV_WORK}/lines.csv" "${ice_hdr},note\n\n1000,50,1.2,\"two\nlines\"\n\n1200,abc,1.3,x\n")
+hev_exec(ln 3 calibrate ice lines.csv)
+hev_contains("calibrate line numbers" "${ln_err}" "lines.csv:6:2 (torque_Nm): not a number: 'abc'")
+file(WRITE "${HEV_WORK}/unterminated.csv" "${ice_hdr}\n1000,50,1.2\n\"1000\n")
+hev_exec(un 3 calibrate ice unterminated.csv)
+hev_contains("calibrate unterminated quote" "${un_err}" "unterminated.csv:3: unterminated quoted field")
+file(WRITE "${HEV_WORK}/empty.csv" "")
+hev_exec(em 3 calibrate ice empty.csv)
+hev_contains("calibrate empty file" "${em_err}" "empty.csv:1: empty file, expected a header row naming the columns")
