@@ -469,7 +469,8 @@ static void battery_fit_needs_a_battery(void **state) {
   battery_series *b = malloc(sizeof *b);
   assert_non_null(b);
   make_battery_series(hybrid, b);
-  hev_spec *spec = conventional(&ctx);
+  hev_spec *spec = NULL;
+  assert_int_equal(hev_spec_from_preset(ctx, "conventional", &spec), HEV_OK);
   for (int measured = 0; measured < 2; measured++) {
     assert_int_equal(hev_calibrate_battery(spec, 3000, b->t, b->i, b->v, measured ? b->soc : NULL, NULL, NULL),
                      HEV_ERR_INCONSISTENT);
