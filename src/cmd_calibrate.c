@@ -63,14 +63,6 @@ static void fail(table *t, const char *fmt, ...) {
   cli_error("%s:%s", t->path, msg);
 }
 
-/* What strtod reads beyond decimal notation (hexadecimal, blanks inside
- * quotes) is refused, as by the cycle reader; inf and nan are refused first,
- * as not finite. The tool uses the public API only, which has no number
- * parser to share; its C locale (it never calls setlocale) reads '.'. */
-static int is_decimal_char(char ch) {
-  return (ch >= '0' && ch <= '9') || ch == '.' || ch == '+' || ch == '-' || ch == 'e' || ch == 'E';
-}
-
 static void header_field(table *t, const char *s, size_t len) {
   for (int c = 0; c < t->cols->n; c++) {
     const char *name = t->cols->names[c];
@@ -103,20 +95,24 @@ static void data_field(table *t, const char *s, size_t len) {
     char num[NUMBER_MAX];
     memcpy(num, s, len);
     num[len] = '\0';
-    int plain = 1;
-    for (size_t j = 0; plain && j < len; j++) plain = is_decimal_char(s[j]); /* a NUL byte too */
-    char *end;
-    double x = strtod(num, &end);
-    if (end == num || *end != '\0') {
-      fail(t, "%ld:%d (%s): not a number: '%s'%s", t->row_line, t->field + 1, name, text, more);
+    /* decimal notation only, the tool's one rule (cli_decimal); a NUL byte
+     * would end the text early */
+    int nul = memchr(s, '\0', len) != NULL;
+    double x;
+    if (nul || !cli_decimal(num, &x)) {
+      /* strtod only tells the cycle reader's three messages apart */
+      char *end;
+      double y = strtod(num, &end);
+      if (nul || end == num || *end != '\0')
+        fail(t, "%ld:%d (%s): not a number: '%s'%s", t->row_line, t->field + 1, name, text, more);
+      else if (!isfinite(y))
+        fail(t, "%ld:%d (%s): value must be a finite number, got %s", t->row_line, t->field + 1, name, text);
+      else /* hexadecimal, blanks inside quotes */
+        fail(t, "%ld:%d (%s): not a decimal number: '%s'", t->row_line, t->field + 1, name, text);
       return;
     }
-    if (!isfinite(x)) { /* "nan", "inf", or 1e999, which overflows */
+    if (!isfinite(x)) { /* 1e999, which overflows */
       fail(t, "%ld:%d (%s): value must be a finite number, got %s", t->row_line, t->field + 1, name, text);
-      return;
-    }
-    if (!plain) {
-      fail(t, "%ld:%d (%s): not a decimal number: '%s'", t->row_line, t->field + 1, name, text);
       return;
     }
     t->row[c] = x;
@@ -346,16 +342,13 @@ int cmd_calibrate(int argc, char **argv) {
     o.n_speed = (int32_t)n, o.n_torque = (int32_t)m, bo.n_soc = (int32_t)n;
   }
   if (smooth) {
-    char *end;
-    o.smoothness = bo.smoothness = strtod(smooth, &end);
     /* the library's bound for both fits (hevsim.h); inf would pass a "> 0" test */
-    if (end == smooth || *end != '\0' || !(o.smoothness > 0.0 && o.smoothness < 1e6))
+    if (!cli_decimal(smooth, &o.smoothness) || !(o.smoothness > 0.0 && o.smoothness < 1e6))
       return cli_usage_error("calibrate", "--smoothness needs a number > 0 and below 1e6, got '%s'", smooth);
+    bo.smoothness = o.smoothness;
   }
   if (soc0) {
-    char *end;
-    bo.initial_soc = strtod(soc0, &end);
-    if (!battery || end == soc0 || *end != '\0' || !(bo.initial_soc >= 0.0 && bo.initial_soc <= 1.0))
+    if (!battery || !cli_decimal(soc0, &bo.initial_soc) || !(bo.initial_soc >= 0.0 && bo.initial_soc <= 1.0))
       return cli_usage_error("calibrate", "--initial-soc needs a number within [0, 1] (battery only), got '%s'", soc0);
   }
   table t;

@@ -62,7 +62,7 @@ hev_contains("calibrate ice --initial-soc" "${bs_err}" "--initial-soc needs a nu
 
 # --smoothness: a number > 0 below the library's 1e6, for either fit; inf
 # would pass "> 0" and end in a failed solve.
-foreach(v inf 1e300 1e6 nan 0)
+foreach(v inf 1e300 1e6 nan 0 0x10)
   hev_exec(sm 2 calibrate battery "${FIX}/battery_samples.csv" --smoothness ${v})
   hev_contains("calibrate battery --smoothness ${v}" "${sm_err}" "--smoothness needs a number > 0 and below 1e6, got '${v}'")
 endforeach()
