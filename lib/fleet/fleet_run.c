@@ -4,6 +4,7 @@
  * SPDX-License-Identifier: BSD-3-Clause */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -431,6 +432,18 @@ static void row_failed(const engine *e, row_out *out, const hev__fleet_row *row,
 
 static void row_ok(const engine *e, row_out *out, const hev__fleet_row *row, const char *id, const char *base,
                    const fleet_task *t, const void *result) {
+  /* a figure that is not finite is no result (it would be an empty cell or
+   * a null with status ok): the row says so instead */
+  for (int32_t c = 0; c < e->n_columns; c++) {
+    const hev__fleet_field *f = t->procedure >= 0 ? e->columns[c].of_procedure : e->columns[c].of_cycle;
+    double x = f ? hev__fleet_field_value(result, f) : 0.0;
+    if (!isfinite(x)) {
+      char msg[128];
+      snprintf(msg, sizeof msg, "internal error: %s is not finite (%g)", f->name, x);
+      row_failed(e, out, row, id, base, t, HEV_ERR_SIMULATION, msg);
+      return;
+    }
+  }
   hev__fbuf *b = &out->text;
   int json = e->format == HEV_FLEET_JSONL;
   row_head(e, b, row, id, base, t);
