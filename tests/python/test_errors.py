@@ -213,10 +213,9 @@ def test_run_option_types_are_checked():
         hevsim.run("powersplit-full-hatchback", "nedc", initial_soc="half")
     with pytest.raises(hevsim.WrongType, match="substeps: must be a whole number, got True"):
         hevsim.run("conventional", "nedc", substeps=True)
-    # a whole number beyond int32 is not wrapped round: the library sees a number out of its range
-    with pytest.raises(hevsim.Error, match="repeat") as e:
+    # a whole number beyond int32 is not wrapped round: refused with the value given
+    with pytest.raises(hevsim.OutOfRange, match=r"repeat: .* got 4294967297$"):
         hevsim.run("conventional", "nedc", repeat=2**32 + 1)
-    assert e.value.status in (hevsim.errors.InvalidArgument.status, hevsim.errors.OutOfRange.status)
 
 
 def test_procedure_options_are_checked():
@@ -235,3 +234,39 @@ def test_step_inputs_are_checked():
         with pytest.raises(hevsim.InvalidArgument, match=r"^step 1: dt_s must be > 0 and <= \S+, got -1$"):
             car.step(-1.0, 10.0)
         assert car.step(1.0, 10.0)["speed_mps"] == 10.0  # the vehicle goes on after a refused step
+
+
+def test_run_options_out_of_range_are_refused():
+    # the C sentinels ("the vehicle's") are not Python's: leaving an option out says that
+    cases = {"ambient_C": -300, "initial_soc": -0.5, "repeat": 0, "substeps": 0, "s_const": 0.0,
+             "cs_tolerance": -1.0}
+    for name, value in cases.items():
+        with pytest.raises(hevsim.OutOfRange, match=rf"^{name}: must be .*\(leave it out for the vehicle's\), "
+                                                     rf"got {value}$"):
+            hevsim.run("powersplit-full-hatchback", "nedc", **{name: value})
+    with pytest.raises(hevsim.OutOfRange, match=r"got 1099511627776$"):  # the value given, not a clamped one
+        hevsim.run("conventional", "nedc", repeat=2**40)
+    assert hevsim.run("conventional", "nedc", ambient_C=-7).summary["ambient_C"] == -7.0
+    with pytest.raises(hevsim.InvalidArgument, match="ice_start 'hot' and ice_temperature_C 20 exclude each other"):
+        hevsim.run("conventional", "nedc", ice_start="hot", ice_temperature_C=20)
+
+
+def test_a_closed_object_is_an_error_of_the_package():
+    s = hevsim.Spec.from_preset("conventional")
+    s.close()
+    with pytest.raises(hevsim.InvalidArgument, match="^Spec is closed$"):
+        s["mass_kg"]
+
+
+def test_a_nul_in_text_is_refused():
+    # the library's C strings end at a NUL: it would read less than was given
+    s = hevsim.Spec.from_preset("conventional")
+    with pytest.raises(hevsim.InvalidArgument, match="a parameter key: holds a NUL character"):
+        s["mass_kg\0anything"] = 1234
+    with pytest.raises(hevsim.InvalidArgument, match="name: holds a NUL character"):
+        s["name"] = "abc\0def"
+    with pytest.raises(hevsim.InvalidArgument, match="holds a NUL character"):
+        hevsim.Spec.from_json('{"mass_kg": 1400}\0 garbage')
+    with pytest.raises(hevsim.InvalidArgument, match="the preset name: holds a NUL character"):
+        hevsim.Spec.from_preset("conv\0entional")
+    assert s["mass_kg"] != 1234

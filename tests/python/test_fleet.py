@@ -74,3 +74,36 @@ def test_arguments_checked():
         hevsim.fleet([{"base": "powersplit-full-hatchback"}], cycles=["udds"])
     with pytest.raises(hevsim.FileError, match="no-such-cycle: cannot open"):
         hevsim.fleet(ROWS, cycles=["no-such-cycle"])  # not a built-in: read as a cycle file
+
+
+def test_array_keys_from_any_sequence_and_counts_checked():
+    ratios = (3.5, 2.0, 1.3, 1.0, 0.8, 0.6)
+    rows = [{"id": "list", "base": "conventional", "gearbox.ratios": list(ratios)},
+            {"id": "tuple", "base": "conventional", "gearbox.ratios": ratios}]
+    try:
+        import numpy
+        rows.append({"id": "numpy", "base": "conventional", "gearbox.ratios": numpy.array(ratios)})
+    except ImportError:
+        pass
+    out = hevsim.fleet(rows, cycles=["hwfet"])
+    assert all(r["status"] == "ok" for r in out), out
+    assert len({r["co2_g_per_km"] for r in out}) == 1  # the same ratios every way
+    with pytest.raises(hevsim.OutOfRange, match=r"^jobs: must be within \[0, 1024\] \(0: the default\), got 1099511627776$"):
+        hevsim.fleet(ROWS, cycles=["hwfet"], jobs=2**40)
+    with pytest.raises(hevsim.WrongType, match=r"^chunk_rows: must be a whole number, got 2\.5$"):
+        hevsim.fleet(ROWS, cycles=["hwfet"], chunk_rows=2.5)
+
+
+def test_ctrl_c_stops_the_fleet():
+    import os
+    import signal
+    import threading
+    rows = [{"id": f"r{i}", "base": "parallel-full-suv", "mass_kg": 1500 + i} for i in range(400)]
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):  # at the next chunk, not when all 400 searches are done
+            hevsim.fleet(rows, cycles=["wltc3b"], cs=True, jobs=1, chunk_rows=1)
+    finally:
+        timer.cancel()
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # the handler given back

@@ -7,7 +7,7 @@ import ctypes
 import os
 
 from . import _lib
-from .errors import WrongType, check
+from .errors import InvalidArgument, WrongType, c_path, c_text, check
 
 
 class Owned:
@@ -30,13 +30,13 @@ class Owned:
         """_make from a built-in's name (a str)."""
         if not isinstance(name, str):
             raise WrongType(f"a {what} name is a str, got {name!r}")
-        return cls._make(name, fn, name.encode("utf-8"))
+        return cls._make(name, fn, c_text(f"the {what} name", name))
 
     @classmethod
     def _from_path(cls, path, fn):
         """_make from a file's path (str or os.PathLike)."""
         path = os.fspath(path)
-        return cls._make(str(path), fn, os.fsencode(path))
+        return cls._make(str(path), fn, c_path(path))
 
     def _new_context(self):
         ctx = ctypes.POINTER(_lib.hev_context)()
@@ -57,7 +57,7 @@ class Owned:
 
     def _handle(self):
         if not self._h:
-            raise ValueError(f"{type(self).__name__} is closed")
+            raise InvalidArgument(f"{type(self).__name__} is closed")  # a ValueError too
         return self._h
 
     def close(self):

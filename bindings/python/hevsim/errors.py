@@ -118,3 +118,20 @@ def check(status, message_fn):
     """Raise the exception for status unless it is HEV_OK; message_fn() gives the library's detail."""
     if status != _lib.HEV_OK:
         raise error_for(status, message_fn())
+
+
+def c_text(what, text):
+    """text (str) as the C string the library reads; a NUL would end it there, so that the library
+    would read less than was given: refused."""
+    if "\0" in text:
+        raise InvalidArgument(f"{what}: holds a NUL character, got {text!r}")
+    return text.encode("utf-8")
+
+
+def c_path(path):
+    """A file's path (str or os.PathLike) as the C string the library reads, NUL refused."""
+    import os
+    b = os.fsencode(os.fspath(path))
+    if b"\0" in b:
+        raise InvalidArgument(f"path: holds a NUL character, got {path!r}")
+    return b

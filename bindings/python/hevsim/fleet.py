@@ -8,11 +8,14 @@ back as one dict per vehicle and run, in input order: the same file
 
 import csv
 import ctypes
+import json
 import os
+import signal
 import tempfile
+import threading
 
 from . import _lib
-from .errors import WrongType, check
+from .errors import OutOfRange, WrongType, c_path, c_text, check
 
 
 def max_jobs():
@@ -39,6 +42,22 @@ def _strings(name, values):
     return values
 
 
+def _cell(value):
+    """A row's value as its CSV cell: a sequence of numbers (list, tuple, numpy array) as the JSON
+    array an array key takes, anything else as its text."""
+    if isinstance(value, (str, bytes)) or not hasattr(value, "__iter__"):
+        return value
+    return json.dumps([float(x) for x in value])
+
+
+def _count(name, value, hi):
+    if isinstance(value, bool) or not isinstance(value, int) and not hasattr(value, "__index__"):
+        raise WrongType(f"{name}: must be a whole number, got {value!r}")
+    if not 0 <= int(value) <= hi:
+        raise OutOfRange(f"{name}: must be within [0, {hi}] (0: the default), got {value!r}")
+    return int(value)
+
+
 def _write_rows(path, rows):
     """The fleet CSV of rows (dicts with 'id', 'base' and parameter keys), quoted by the csv module."""
     keys = []
@@ -50,7 +69,7 @@ def _write_rows(path, rows):
         w = csv.writer(f)
         w.writerow(["id", "base"] + keys)
         for row in rows:
-            w.writerow([row["id"], row["base"]] + ["" if row.get(k) is None else row[k] for k in keys])
+            w.writerow([row["id"], row["base"]] + ["" if row.get(k) is None else _cell(row[k]) for k in keys])
 
 
 def fleet(rows, procedures=(), cycles=(), cs=False, jobs=0, chunk_rows=0):
@@ -60,7 +79,11 @@ def fleet(rows, procedures=(), cycles=(), cs=False, jobs=0, chunk_rows=0):
     (a key missing from a row keeps the base's value). Returns one dict per vehicle and run, in
     input order, with `row`, `id`, `base`, `procedure`, `cycle`, `status` ("ok" or the error code),
     `error` (the message naming the row and column) and the figures. A bad row never stops the run.
+    Ctrl-C (SIGINT, when called from the main thread) stops it after the chunk of rows being run
+    and raises KeyboardInterrupt.
     """
+    jobs = _count("jobs", jobs, 1024)
+    chunk_rows = _count("chunk_rows", chunk_rows, 1000000)
     procedures = _strings("procedures", procedures)
     cycles = _strings("cycles", cycles)
     if not procedures and not cycles:
@@ -69,21 +92,33 @@ def fleet(rows, procedures=(), cycles=(), cs=False, jobs=0, chunk_rows=0):
         fleet_path = os.path.join(tmp, "fleet.csv")
         out_path = os.path.join(tmp, "results.csv")
         _write_rows(fleet_path, rows)
-        proc = (ctypes.c_char_p * max(1, len(procedures)))(*[p.encode() for p in procedures])
-        cyc = (ctypes.c_char_p * max(1, len(cycles)))(*[os.fsencode(c) for c in cycles])
+        proc = (ctypes.c_char_p * max(1, len(procedures)))(*[c_text("procedures", p) for p in procedures])
+        cyc = (ctypes.c_char_p * max(1, len(cycles)))(*[c_path(c) for c in cycles])
         o = _lib.new(_lib.hev_fleet_options, format=0, n_procedures=len(procedures), n_cycles=len(cycles),
-                     charge_sustaining=1 if cs else 0, jobs=int(jobs), chunk_rows=int(chunk_rows))
+                     charge_sustaining=1 if cs else 0, jobs=jobs, chunk_rows=chunk_rows)
         o.procedures = ctypes.cast(proc, ctypes.POINTER(ctypes.c_char_p))
         o.cycles = ctypes.cast(cyc, ctypes.POINTER(ctypes.c_char_p))
         o.base_dir = os.fsencode(os.getcwd())  # relative vehicle files as the caller sees them
         report = _lib.new(_lib.hev_fleet_report)
         ctx = ctypes.POINTER(_lib.hev_context)()
         check(_lib.lib.hev_context_create(None, ctypes.byref(ctx)), lambda: "hev_context_create failed")
+        # Ctrl-C: the library calls progress between chunks on this thread, where Python then runs
+        # the handler (signals are only handled in the main thread, between bytecodes)
+        interrupted = []
+        main = threading.current_thread() is threading.main_thread()
+        progress = _lib.hev_fleet_progress_fn(lambda user, done, total: 1 if interrupted else 0)
+        if main:
+            o.progress = progress
+            previous = signal.signal(signal.SIGINT, lambda sig, frame: interrupted.append(sig))
         try:
             st = _lib.lib.hev_fleet_run(ctx, os.fsencode(fleet_path), os.fsencode(out_path), ctypes.byref(o),
                                         ctypes.byref(report))
+            if interrupted:
+                raise KeyboardInterrupt
             check(st, lambda: _lib.text(_lib.lib.hev_last_error(ctx)))
         finally:
+            if main:
+                signal.signal(signal.SIGINT, previous)
             _lib.lib.hev_context_destroy(ctx)
         with open(out_path, newline="", encoding="utf-8") as f:
             return [{k: (v if k in ("id", "base", "procedure", "cycle", "status", "error") else _value(v))

@@ -5,7 +5,7 @@ import ctypes
 from . import _fields, _lib
 from ._handle import Owned
 from .cycle import Cycle
-from .errors import InvalidArgument, WrongType, check
+from .errors import InvalidArgument, OutOfRange, WrongType, c_text, check
 from .spec import Spec
 
 try:
@@ -49,6 +49,25 @@ def _int(name, value):
     return max(-2**31, min(2**31 - 1, int(value)))  # out of range: the library says so, with the value
 
 
+#: the ranges of run options given as numbers; the C library reads a value
+#: outside some of them as "the vehicle's" (its HEV_RUN_OPTIONS_INIT
+#: sentinels), while here leaving the option out (or None) says that
+_RUN_RANGES = {"initial_soc": (0.0, 1.0, "[0, 1]"), "ambient_C": (-40.0, 60.0, "[-40, 60] degC"),
+               "repeat": (1, 1000, "[1, 1000]"), "substeps": (1, 1000, "[1, 1000]")}
+_RUN_POSITIVE = ("s_const", "cs_tolerance")
+
+
+def _run_number(name, value):
+    x = _int(name, value) if name in ("repeat", "substeps") else _float(name, value)
+    if name in _RUN_RANGES:
+        lo, hi, text = _RUN_RANGES[name]
+        if not lo <= x <= hi or x != value:  # x != value: an integer clamped on the way
+            raise OutOfRange(f"{name}: must be within {text} (leave it out for the vehicle's), got {value!r}")
+    elif name in _RUN_POSITIVE and not x > 0.0:
+        raise OutOfRange(f"{name}: must be > 0 (leave it out for the vehicle's), got {value!r}")
+    return x
+
+
 def _run_options(cs, cd, options):
     _unknown_options(options, RUN_OPTIONS, "run")
     if cs and cd:
@@ -64,9 +83,12 @@ def _run_options(cs, cd, options):
     if "integrator" in given:
         o.integrator = _choice("integrator", given.pop("integrator"), _INTEGRATORS)
     if "ice_temperature_C" in given:
+        if ice_start is not None:
+            raise InvalidArgument(f"run: ice_start {ice_start!r} and ice_temperature_C {given['ice_temperature_C']!r} "
+                                  "exclude each other (a temperature is ice_start's too)")
         o.ice_start = _lib.HEV_ICE_START_GIVEN
     for name, value in given.items():
-        setattr(o, name, _int(name, value) if name in ("repeat", "substeps") else _float(name, value))
+        setattr(o, name, _run_number(name, value))
     return o
 
 
@@ -301,7 +323,7 @@ class Vehicle(Owned):
         figures."""
         _unknown_options(options, PROCEDURE_OPTIONS, f"procedure {name}")
         p = ctypes.c_int32()
-        st = _lib.lib.hev_procedure_from_name(str(name).encode("utf-8"), ctypes.byref(p))
+        st = _lib.lib.hev_procedure_from_name(c_text("procedure", str(name)), ctypes.byref(p))
         if st != _lib.HEV_OK:
             raise InvalidArgument(f"procedure: must be one of {', '.join(procedures())}, got {name!r}")
         owned = cycle is not None and not isinstance(cycle, Cycle)
@@ -340,7 +362,7 @@ class Vehicle(Owned):
         """Back to time 0 with cumulative figures 0 (hev_vehicle_reset)."""
         o = _lib.run_options_init()
         if initial_soc is not None:
-            o.initial_soc = _float("initial_soc", initial_soc)
+            o.initial_soc = _run_number("initial_soc", initial_soc)
         check(_lib.lib.hev_vehicle_reset(self._handle(), ctypes.byref(o)), self._error)
 
     def step(self, dt_s, speed_mps, accel_mps2=0.0, slope_percent=0.0):

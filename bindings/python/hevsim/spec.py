@@ -6,7 +6,7 @@ from collections import namedtuple
 
 from . import _lib
 from ._handle import Owned
-from .errors import InvalidArgument, UnknownKey, WrongType, check
+from .errors import InvalidArgument, UnknownKey, WrongType, c_text, check
 
 _TYPES = {_lib.HEV_PARAM_NUMBER: "number", _lib.HEV_PARAM_CHOICE: "choice", _lib.HEV_PARAM_STRING: "string",
           _lib.HEV_PARAM_ARRAY: "array"}
@@ -67,7 +67,7 @@ def presets():
 def _key(key):
     if not isinstance(key, str):
         raise WrongType(f"a parameter key is a str such as 'mass_kg', got {key!r}")
-    return key.encode("utf-8")
+    return c_text("a parameter key", key)
 
 
 def _doubles(values, what):
@@ -115,7 +115,7 @@ class Spec(Owned):
             text = json.dumps(text)
         if not isinstance(text, str):
             raise WrongType(f"Spec.from_json needs JSON text (str) or a dict, got {type(text).__name__}")
-        return cls._make(None, _lib.lib.hev_spec_from_json, text.encode("utf-8"))
+        return cls._make(None, _lib.lib.hev_spec_from_json, c_text("Spec.from_json's text", text))
 
     def copy(self):
         """An independent deep copy (hev_spec_clone)."""
@@ -160,7 +160,7 @@ class Spec(Owned):
             textual = (_lib.lib.hev_param_find(k, ctypes.byref(index)) != _lib.HEV_OK
                        or _param(index.value).type in ("number", "array"))
             setter = _lib.lib.hev_spec_set_text if textual else _lib.lib.hev_spec_set_string
-            self._check(setter(h, k, value.encode("utf-8")))
+            self._check(setter(h, k, c_text(key, value)))
         elif isinstance(value, (int, float)) or _is_scalar(value):
             self._check(_lib.lib.hev_spec_set(h, k, float(value)))
         else:
@@ -169,7 +169,7 @@ class Spec(Owned):
 
     def set_text(self, key, text):
         """Set any key from text, as the CLI's --set key=value does (hev_spec_set_text)."""
-        self._check(_lib.lib.hev_spec_set_text(self._handle(), _key(key), str(text).encode("utf-8")))
+        self._check(_lib.lib.hev_spec_set_text(self._handle(), _key(key), c_text(key, str(text))))
 
     def __delitem__(self, key):
         """Return a key to its default (hev_spec_unset)."""
