@@ -270,3 +270,17 @@ def test_a_nul_in_text_is_refused():
     with pytest.raises(hevsim.InvalidArgument, match="the preset name: holds a NUL character"):
         hevsim.Spec.from_preset("conv\0entional")
     assert s["mass_kg"] != 1234
+
+
+def test_values_of_the_wrong_kind_are_named():
+    s = hevsim.Spec.from_preset("conventional")
+    with pytest.raises(hevsim.WrongType, match=r"^mass_kg: must be a number or a sequence of numbers, got None$"):
+        s["mass_kg"] = None
+    with pytest.raises(hevsim.WrongType, match=r"^mass_kg: must be a number or a sequence of numbers, got b'1600'$"):
+        s["mass_kg"] = b"1600"
+    with pytest.raises(hevsim.WrongType, match="gearbox.ratios: must be a number or a sequence of numbers"):
+        s["gearbox.ratios"] = b"\x04\x03\x02\x01"  # not the codes 4, 3, 2, 1
+    with pytest.raises(hevsim.OutOfRange, match=r"^mass_kg: too large for a number, got an integer of 401 digits$"):
+        s["mass_kg"] = 10**400
+    with pytest.raises(hevsim.WrongType, match="t must be a sequence of numbers, got '0123'"):
+        hevsim.Cycle.from_arrays("0123", "0110")

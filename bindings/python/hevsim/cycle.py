@@ -21,9 +21,11 @@ def cycles():
 def _doubles(values, what):
     if values is None:
         return None, None
+    if isinstance(values, (str, bytes, bytearray)):  # sequences of characters or codes, never of samples
+        raise WrongType(f"Cycle.from_arrays: {what} must be a sequence of numbers, got {values!r}")
     try:
         seq = [float(v) for v in values]
-    except (TypeError, ValueError) as e:
+    except (TypeError, ValueError, OverflowError) as e:
         raise WrongType(f"Cycle.from_arrays: {what} must be a sequence of numbers ({e})") from None
     return (ctypes.c_double * len(seq))(*seq), len(seq)
 

@@ -6,7 +6,7 @@ from collections import namedtuple
 
 from . import _lib
 from ._handle import Owned
-from .errors import InvalidArgument, UnknownKey, WrongType, c_text, check
+from .errors import InvalidArgument, OutOfRange, UnknownKey, WrongType, c_text, check
 
 _TYPES = {_lib.HEV_PARAM_NUMBER: "number", _lib.HEV_PARAM_CHOICE: "choice", _lib.HEV_PARAM_STRING: "string",
           _lib.HEV_PARAM_ARRAY: "array"}
@@ -71,9 +71,12 @@ def _key(key):
 
 
 def _doubles(values, what):
+    # bytes and str are sequences too, of codes and characters: never numbers
+    if values is None or isinstance(values, (str, bytes, bytearray)) or not hasattr(values, "__iter__"):
+        raise WrongType(f"{what}: must be a number or a sequence of numbers, got {values!r}")
     try:
         seq = [float(v) for v in values]
-    except (TypeError, ValueError) as e:
+    except (TypeError, ValueError, OverflowError) as e:
         raise WrongType(f"{what}: expected a sequence of numbers ({e})") from None
     return (ctypes.c_double * len(seq))(*seq), len(seq)
 
@@ -162,7 +165,12 @@ class Spec(Owned):
             setter = _lib.lib.hev_spec_set_text if textual else _lib.lib.hev_spec_set_string
             self._check(setter(h, k, c_text(key, value)))
         elif isinstance(value, (int, float)) or _is_scalar(value):
-            self._check(_lib.lib.hev_spec_set(h, k, float(value)))
+            try:
+                x = float(value)
+            except OverflowError:
+                raise OutOfRange(f"{key}: too large for a number, got an integer of {len(str(abs(int(value))))} "
+                                 "digits") from None
+            self._check(_lib.lib.hev_spec_set(h, k, x))
         else:
             buf, n = _doubles(value, key)
             self._check(_lib.lib.hev_spec_set_array(h, k, buf, n))
