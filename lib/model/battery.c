@@ -487,8 +487,10 @@ double hev__battery_max_discharge_power(const hev__battery *b, double soc, doubl
     double u = 0.0;
     grid_at(b, b->soc_min, &j, &u);
     double ocv_e = lerp_at(b->ocv_V, j, u), r_e = fmax(r0, lerp_at(b->r0_dis_ohm, j, u) * b->r0_temp_factor);
-    double iw = fmin(fmax((soc - b->soc_min) * b->capacity_As / dt_s, 0.0), ocv_e / (2.0 * r_e));
-    p = fmin(p, iw * (ocv_e - r_e * iw));
+    double iw = fmax((soc - b->soc_min) * b->capacity_As / dt_s, 0.0);
+    /* a window current at or beyond the edge's maximum-power current is
+     * not reached on the physical branch there: the window does not bind */
+    if (iw < ocv_e / (2.0 * r_e)) p = fmin(p, iw * (ocv_e - r_e * iw));
   }
   p = fmin(p, b->p_max_discharge_W);
   return p > 0.0 ? p : 0.0;

@@ -240,7 +240,7 @@ static int derived_keys_in_range(const struct hev_spec *s, int32_t first, int32_
  * thresholds are in order (soc_inf <= soc_min <= soc_max <= soc_sup; their
  * derived defaults are). A derived value in a message says so. */
 static int control_valid(const struct hev_spec *s, hev__err *err) {
-#define VAL_OF(id) hev__spec_num(s, (id)), s->slot[id].set ? "" : ", derived"
+#define VAL_OF(id) hev__spec_num(s, (id)), s->slot[id].set ? "" : hev__keys[id].default_value == HEV__DERIVED ? ", derived" : ", the default"
   double s_min = hev__spec_num(s, HEV__K_ECMS_SMIN), s_max = hev__spec_num(s, HEV__K_ECMS_SMAX);
   if (!(s_min <= s_max))
     return hev__fail(err, HEV_ERR_INCONSISTENT, "ecms.s_min: must not exceed ecms.s_max (%.10g), got %.10g", s_max,

@@ -119,6 +119,33 @@ static void window_with_the_power_held(void **state) {
     hev_spec_destroy(s);
   }
   free(tr);
+  /* Far from the window the bound is not the window's: an R0 that climbs
+   * fifty-fold towards soc_min (0.6 mOhm above SoC 0.4, 30 mOhm at 0.3)
+   * must not cap a run that stays above 0.42 (it cut US06's 42.5 kW peak
+   * to 17.5 kW and made a deficit, the edge's maximum power applied to every
+   * step). */
+  hev_spec *s;
+  hev_vehicle *v;
+  assert_int_equal(hev_spec_from_preset(ctx, "parallel-full-suv", &s), HEV_OK);
+  assert_int_equal(hev_spec_set_text(s, "battery.r0.soc", "[0, 0.3, 0.4, 1]"), HEV_OK);
+  assert_int_equal(hev_spec_set_text(s, "battery.r0.discharge_ohm", "[0.03, 0.03, 0.0006, 0.0006]"), HEV_OK);
+  if (hev_vehicle_create(ctx, s, &v)) fail_msg("%s", hev_last_error(ctx));
+  hev_cycle *us06 = NULL;
+  assert_int_equal(hev_cycle_builtin(ctx, "us06", &us06), HEV_OK);
+  double co2[2];
+  for (int k = 0; k < 2; k++) {
+    hev_run_options o = HEV_RUN_OPTIONS_INIT;
+    o.substeps = k == 0 ? 0 : 2;
+    hev_summary sum = {0};
+    sum.struct_size = sizeof sum;
+    if (hev_run(v, us06, &o, &sum, NULL, NULL)) fail_msg("%s", hev_vehicle_error(v));
+    assert_int_equal(sum.trace_deficit_steps, 0);
+    co2[k] = sum.co2_g_per_km;
+  }
+  if (!(fabs(co2[1] / co2[0] - 1.0) < 0.005)) fail_msg("x2 %.3f against %.3f g/km", co2[1], co2[0]);
+  hev_cycle_destroy(us06);
+  hev_vehicle_destroy(v);
+  hev_spec_destroy(s);
   hev_cycle_destroy(slow);
   hev_cycle_destroy(ftp);
   hev_context_destroy(ctx);

@@ -284,3 +284,11 @@ def test_values_of_the_wrong_kind_are_named():
         s["mass_kg"] = 10**400
     with pytest.raises(hevsim.WrongType, match="t must be a sequence of numbers, got '0123'"):
         hevsim.Cycle.from_arrays("0123", "0110")
+
+
+def test_exact_numbers_of_any_kind_are_taken():
+    from decimal import Decimal
+    from fractions import Fraction
+    a = hevsim.run("powersplit-full-hatchback", "nedc", initial_soc=Decimal("0.55")).summary
+    b = hevsim.run("powersplit-full-hatchback", "nedc", initial_soc=Fraction(11, 20)).summary
+    assert a["soc_start"] == b["soc_start"] == 0.55

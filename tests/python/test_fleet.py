@@ -77,6 +77,8 @@ def test_arguments_checked():
 
 
 def test_array_keys_from_any_sequence_and_counts_checked():
+    with pytest.raises(hevsim.WrongType, match=r"rows\[0\]\['gearbox.ratios'\]: a number, a word or a sequence"):
+        hevsim.fleet([{"id": "b", "base": "conventional", "gearbox.ratios": bytearray(b"\x04\x03")}], cycles=["hwfet"])
     ratios = (3.5, 2.0, 1.3, 1.0, 0.8, 0.6)
     rows = [{"id": "list", "base": "conventional", "gearbox.ratios": list(ratios)},
             {"id": "tuple", "base": "conventional", "gearbox.ratios": ratios}]
@@ -98,12 +100,20 @@ def test_ctrl_c_stops_the_fleet():
     import os
     import signal
     import threading
-    rows = [{"id": f"r{i}", "base": "parallel-full-suv", "mass_kg": 1500 + i} for i in range(400)]
-    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    import time
+    rows = [{"id": f"r{i}", "base": "parallel-full-suv", "mass_kg": 1500 + i} for i in range(120)]
+    t0 = time.monotonic()
+    hevsim.fleet(rows, cycles=["wltc3b"], cs=True, jobs=1, chunk_rows=1)  # the whole fleet, for scale
+    whole = time.monotonic() - t0
+    timer = threading.Timer(0.1 * whole, lambda: os.kill(os.getpid(), signal.SIGINT))
+    t0 = time.monotonic()
     timer.start()
     try:
-        with pytest.raises(KeyboardInterrupt):  # at the next chunk, not when all 400 searches are done
+        with pytest.raises(KeyboardInterrupt):
             hevsim.fleet(rows, cycles=["wltc3b"], cs=True, jobs=1, chunk_rows=1)
     finally:
         timer.cancel()
+    # at the next chunk (a row), not when every search is done: the interrupt comes at a tenth of
+    # the whole run, and Python's own handler alone would raise only at its end
+    assert time.monotonic() - t0 < 0.6 * whole
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # the handler given back

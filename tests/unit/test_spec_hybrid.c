@@ -174,7 +174,7 @@ static void control_keys_in_order(void **state) {
   expect(", \"ecms.s_min\": 2, \"ecms.s_max\": 2, \"ecms.s_const\": 2", HEV_OK, NULL); /* s fixed: allowed */
   expect(", \"ecms.s_const\": 30", HEV_ERR_INCONSISTENT,
          "ecms.s_const: must be within [ecms.s_min, ecms.s_max] = [0.1, 20], got 30");
-  expect(", \"ecms.s_max\": 2", HEV_ERR_INCONSISTENT, "ecms.s_const: must be within [ecms.s_min, ecms.s_max] = [0.1, 2], got ");
+  expect(", \"ecms.s_max\": 2", HEV_ERR_INCONSISTENT, "ecms.s_const: must be within [ecms.s_min, ecms.s_max] = [0.1, 2], got 2.5, the default");
   expect(", \"ecms.soc_target\": 0.05", HEV_ERR_INCONSISTENT,
          "ecms.soc_target: must be within [battery.soc_min, battery.soc_max] = [0.2, 0.9], got 0.05");
   /* fig. 6's thresholds out of order, against a derived neighbour */

@@ -42,12 +42,17 @@ def _strings(name, values):
     return values
 
 
-def _cell(value):
+def _cell(value, where):
     """A row's value as its CSV cell: a sequence of numbers (list, tuple, numpy array) as the JSON
     array an array key takes, anything else as its text."""
-    if isinstance(value, (str, bytes)) or not hasattr(value, "__iter__"):
+    if isinstance(value, (bytes, bytearray, dict)):  # codes or keys, never the numbers of an array
+        raise WrongType(f"{where}: a number, a word or a sequence of numbers, got {value!r}")
+    if isinstance(value, str) or not hasattr(value, "__iter__"):
         return value
-    return json.dumps([float(x) for x in value])
+    try:
+        return json.dumps([float(x) for x in value])
+    except (TypeError, ValueError, OverflowError) as e:
+        raise WrongType(f"{where}: a sequence of numbers ({e})") from None
 
 
 def _count(name, value, hi):
@@ -68,8 +73,9 @@ def _write_rows(path, rows):
     with open(path, "w", newline="", encoding="utf-8") as f:
         w = csv.writer(f)
         w.writerow(["id", "base"] + keys)
-        for row in rows:
-            w.writerow([row["id"], row["base"]] + ["" if row.get(k) is None else _cell(row[k]) for k in keys])
+        for i, row in enumerate(rows):
+            w.writerow([row["id"], row["base"]] + ["" if row.get(k) is None else _cell(row[k], f"rows[{i}][{k!r}]")
+                                                   for k in keys])
 
 
 def fleet(rows, procedures=(), cycles=(), cs=False, jobs=0, chunk_rows=0):
@@ -105,7 +111,8 @@ def fleet(rows, procedures=(), cycles=(), cs=False, jobs=0, chunk_rows=0):
         # Ctrl-C: the library calls progress between chunks on this thread, where Python then runs
         # the handler (signals are only handled in the main thread, between bytecodes)
         interrupted = []
-        main = threading.current_thread() is threading.main_thread()
+        # a handler installed from C (embedded Python: getsignal gives None) cannot be put back
+        main = threading.current_thread() is threading.main_thread() and signal.getsignal(signal.SIGINT) is not None
         progress = _lib.hev_fleet_progress_fn(lambda user, done, total: 1 if interrupted else 0)
         if main:
             o.progress = progress

@@ -61,7 +61,8 @@ def _run_number(name, value):
     x = _int(name, value) if name in ("repeat", "substeps") else _float(name, value)
     if name in _RUN_RANGES:
         lo, hi, text = _RUN_RANGES[name]
-        if not lo <= x <= hi or x != value:  # x != value: an integer clamped on the way
+        clamped = name in ("repeat", "substeps") and x != int(value)  # a whole number clamped on the way
+        if not lo <= x <= hi or clamped:
             raise OutOfRange(f"{name}: must be within {text} (leave it out for the vehicle's), got {value!r}")
     elif name in _RUN_POSITIVE and not x > 0.0:
         raise OutOfRange(f"{name}: must be > 0 (leave it out for the vehicle's), got {value!r}")
