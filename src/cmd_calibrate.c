@@ -6,6 +6,7 @@
  * sample a row, each with the header's number of fields.
  * SPDX-License-Identifier: BSD-3-Clause */
 #include <csv.h>
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -40,6 +41,7 @@ typedef struct table {
   long header_line;
   int in_row;        /* the current row has begun (a quoted field may span lines) */
   int in_quote;      /* inside a quoted field at the end of the last line fed */
+  int after_cr;      /* the last piece fed ended with a CR (a LF next completes that line end) */
   int field;         /* field of the current row */
   int n_header;      /* fields of the header row */
   int col[MAX_COLS]; /* field index of each wanted column, -1 if absent */
@@ -183,8 +185,20 @@ static void on_row(int ch, void *data) {
  * inside one). */
 static void feed(table *t, struct csv_parser *p, const char *buf, size_t n) {
   while (n > 0 && !t->failed) {
-    const char *nl = memchr(buf, '\n', n);
-    size_t len = nl ? (size_t)(nl - buf) + 1 : n;
+    /* a line ends at LF, CR or CRLF (a CR-only file has lines too) */
+    if (t->after_cr && buf[0] == '\n') { /* the LF of a CRLF the last piece began */
+      t->after_cr = 0;
+      if (csv_parse(p, buf, 1, on_field, on_row, t) != 1)
+        fail(t, "%ld: malformed CSV: %s", t->line - 1, csv_strerror(csv_error(p)));
+      buf++, n--;
+      continue;
+    }
+    size_t len = 0;
+    while (len < n && buf[len] != '\n' && buf[len] != '\r') len++;
+    const char *nl = len < n ? buf + len : NULL;
+    if (nl && *nl == '\r' && len + 1 < n && buf[len + 1] == '\n') len++; /* CRLF: one line end */
+    t->after_cr = nl && buf[len] == '\r';
+    len = nl ? len + 1 : n;
     int blank = 1, quotes = 0;
     for (size_t j = 0; j < len; j++) {
       blank &= buf[j] == ' ' || buf[j] == '\t' || buf[j] == '\r' || buf[j] == '\n';
@@ -331,11 +345,18 @@ int cmd_calibrate(int argc, char **argv) {
   hev_ice_fit_options o = HEV_ICE_FIT_OPTIONS_INIT;
   hev_battery_fit_options bo = HEV_BATTERY_FIT_OPTIONS_INIT;
   if (grid) {
-    char *end;
-    long n = strtol(grid, &end, 10), m = n;
-    if (!battery && *end == 'x') m = strtol(end + 1, &end, 10);
-    long top = battery ? 101 : 64;
-    if (end == grid || *end != '\0' || n < 2 || n > top || m < 2 || m > top)
+    /* N or NxM in decimal digits (no sign, no blanks) */
+    char part[2][32] = {"", ""};
+    const char *x = battery ? NULL : strchr(grid, 'x');
+    size_t n0 = x ? (size_t)(x - grid) : strlen(grid);
+    long n = 0, m = 0, top = battery ? 101 : 64;
+    int ok = n0 < sizeof part[0] && strlen(grid) < sizeof part[0];
+    if (ok) {
+      memcpy(part[0], grid, n0);
+      snprintf(part[1], sizeof part[1], "%s", x ? x + 1 : part[0]);
+      for (int k = 0; k < 2; k++) ok = ok && isdigit((unsigned char)part[k][0]) && cli_whole(part[k], k ? &m : &n);
+    }
+    if (!ok || n < 2 || n > top || m < 2 || m > top)
       return cli_usage_error("calibrate", battery ? "--grid needs N SoC nodes, 2..101, got '%s'"
                                                   : "--grid needs N or NxM nodes, each 2..64, got '%s'",
                              grid);

@@ -121,3 +121,16 @@ hev_contains("calibrate unterminated quote" "${un_err}" "unterminated.csv:3: unt
 file(WRITE "${HEV_WORK}/empty.csv" "")
 hev_exec(em 3 calibrate ice empty.csv)
 hev_contains("calibrate empty file" "${em_err}" "empty.csv:1: empty file, expected a header row naming the columns")
+# lines end at CR, LF or CRLF: a CR-only file has its lines numbered too
+string(ASCII 13 cr)
+file(WRITE "${HEV_WORK}/cr.csv" "${ice_hdr}${cr}1000,50,1.2${cr}1100,abc,1.3${cr}")
+hev_exec(cro 3 calibrate ice cr.csv)
+hev_contains("calibrate CR-only lines" "${cro_err}" "cr.csv:3:2 (torque_Nm): not a number: 'abc'")
+file(WRITE "${HEV_WORK}/crlf.csv" "${ice_hdr}${cr}\n1000,50,1.2${cr}\n1100,abc,1.3${cr}\n")
+hev_exec(crl 3 calibrate ice crlf.csv)
+hev_contains("calibrate CRLF lines" "${crl_err}" "crlf.csv:3:2 (torque_Nm): not a number: 'abc'")
+# --grid in decimal digits only
+foreach(g " 8" "+8" "8x+6" "8x" "x8")
+  hev_exec(gr 2 calibrate ice "${FIX}/ice_samples.csv" --grid "${g}")
+  hev_contains("calibrate --grid '${g}'" "${gr_err}" "--grid needs N or NxM nodes, each 2..64, got '${g}'")
+endforeach()
