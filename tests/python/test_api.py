@@ -86,7 +86,11 @@ def test_cycle_from_arrays_and_csv(tmp_path):
         assert c.info()["distance_m"] == pytest.approx(100 + 1200 + 100)
         r = hevsim.run("conventional", c)
     assert r.summary["distance_km"] == pytest.approx(1.4) and r.summary["n_steps"] == 3
-    assert r.cycle == "arrays" and len(r.phases) == 1
+    assert r.cycle == "custom" and len(r.phases) == 1  # the library's name of such a cycle
+    with hevsim.Cycle.from_arrays(t, v, name="mytrip") as c:  # a name of one's own: the cycle's and the result's
+        assert c.name == "mytrip" and hevsim.run("conventional", c).cycle == "mytrip"
+    with pytest.raises(hevsim.WrongType, match="name is a str"):
+        hevsim.Cycle.from_arrays(t, v, name=5)
     path = tmp_path / "ramp.csv"
     path.write_text("time_s,speed_kmh,slope_percent\n" + "".join(
         f"{a},{b * 3.6},{2.0}\n" for a, b in zip(t, v)))

@@ -55,7 +55,7 @@ class Cycle(Owned):
         return cls._from_path(path, _lib.lib.hev_cycle_from_csv)
 
     @classmethod
-    def from_arrays(cls, t, v, slope=None, name="arrays"):
+    def from_arrays(cls, t, v, slope=None, name=None):
         """A cycle from samples: t (s, strictly increasing), v (m/s, >= 0), slope (%, or None for flat).
         The arrays are copied. CycleError names the sample that breaks a rule."""
         tb, nt = _doubles(t, "t")
@@ -64,7 +64,12 @@ class Cycle(Owned):
         if nt != nv or (ns is not None and ns != nt):
             lengths = f"t has {nt}, v has {nv}" + (f", slope has {ns}" if ns is not None else "")
             raise InvalidArgument(f"Cycle.from_arrays: the arrays differ in length ({lengths} samples)")
-        return cls._make(name, _lib.lib.hev_cycle_from_arrays, nt, tb, vb, sb)
+        if name is not None and not isinstance(name, str):
+            raise WrongType(f"Cycle.from_arrays: name is a str, got {name!r}")
+        # the library names such a cycle "custom"; name labels it here (Cycle.name, Result.cycle)
+        c = cls._make(name or "custom", _lib.lib.hev_cycle_from_arrays, nt, tb, vb, sb)
+        c._given_name = name
+        return c
 
     @classmethod
     def of(cls, cycle):
@@ -93,7 +98,10 @@ class Cycle(Owned):
 
     @property
     def name(self):
-        return self.info()["name"]
+        """The library's name of the cycle (a built-in's, a file's), or the name from_arrays was given."""
+        return self._given_name or self.info()["name"]
+
+    _given_name = None
 
     def __len__(self):
         """Number of samples (the cycle has len - 1 steps)."""
