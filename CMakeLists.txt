@@ -314,7 +314,8 @@ install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/hevsim.pc DESTINATION ${CMAKE_INST
 # The library embeds public data under their own terms: ship the notices.
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY lib/data/LICENSES DESTINATION ${CMAKE_INSTALL_DOCDIR}/data)
-install(DIRECTORY lib/data/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/data FILES_MATCHING PATTERN "README.md")
+install(DIRECTORY lib/data/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/data FILES_MATCHING PATTERN "README.md"
+        PATTERN "presets" EXCLUDE) # no README there: it would be an empty directory
 
 # ----------------------------------------------------------- benchmarks
 if(HEVSIM_BUILD_BENCH)

@@ -53,8 +53,10 @@
  * hev_vehicle_create(), hev_run()); those calls do not write to it.
  *
  * \par Memory
- * Every handle allocates through the allocator of the context it was
- * created in (malloc/free by default, and for a NULL context). hev_step()
+ * Every handle allocates what it keeps through the allocator of the
+ * context it was created in (malloc/free by default, and for a NULL
+ * context); jansson's temporaries while JSON is parsed and the workspaces
+ * SUNDIALS and KLU allocate themselves use malloc. hev_step()
  * and hev_run() never allocate, except once per vehicle: the CVODE
  * workspace, the first time a run asks for HEV_INTEGRATOR_CVODE, and the
  * memo of the charge-sustaining search (control.cs_memo_MiB of address space,
