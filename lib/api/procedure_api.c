@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cycle/cycle.h"
+#include "fleet/fleet.h"
 #include "procedure/procedure.h"
 #include "sim/vehicle.h"
 
@@ -56,22 +57,17 @@ static int check(hev_vehicle *v, const hev_procedure_options *o) {
   return HEV_OK;
 }
 
-/* Every figure of a result, so that none that is not finite is returned
- * as a result (it would be a defect of the procedure's arithmetic). */
-#define RESULT_FIGURES                                                                                              \
-  X(distance_km) X(co2_g_per_km) X(fuel_l_per_100km) X(co2_g_per_mi) X(fuel_mpg) X(cs_co2_g_per_km)              \
-  X(cs_delta_e_reess_Wh) X(cs_fuel_energy_MJ) X(rcb_criterion_percent) X(rcb_threshold_percent)                   \
-  X(rcb_k_co2_g_per_km_per_Wh) X(co2_rcb_regression_g_per_km) X(co2_rcb_willans_g_per_km) X(co2_balanced_g_per_km) \
-  X(balanced_delta_soc) X(balanced_s_const) X(cd_range_km) X(cd_electric_range_km) X(uf_sum) X(co2_cd_g_per_km)    \
-  X(co2_weighted_g_per_km) X(fuel_weighted_l_per_100km) X(ec_cd_Wh_per_km) X(ec_weighted_Wh_per_km)               \
-  X(co2_cs_g_per_km) X(cs_hot_co2_g_per_km)
-
+/* Every figure of a result (the fleet's columns of a procedure: its
+ * doubles and counts), so that none that is not finite is returned as a
+ * result (it would be a defect of the procedure's arithmetic). */
 static int figures_finite(hev_vehicle *v, const hev_procedure_result *r) {
-#define X(f)                                                                                                   \
-  if (!isfinite(r->f))                                                                                         \
-    return hev__fail(&v->err, HEV_ERR_SIMULATION, "internal error: the result's " #f " is not finite (%g)", r->f);
-  RESULT_FIGURES
-#undef X
+  int32_t n = 0;
+  const hev__fleet_field *f = hev__fleet_procedure_fields(&n);
+  for (int32_t i = 0; i < n; i++) {
+    double x = hev__fleet_field_value(r, &f[i]);
+    if (!isfinite(x))
+      return hev__fail(&v->err, HEV_ERR_SIMULATION, "internal error: the result's %s is not finite (%g)", f[i].name, x);
+  }
   return HEV_OK;
 }
 

@@ -223,6 +223,14 @@ static int32_t column_dead(const hev__hybrid_step *hs, const hev__column *c) {
  * without their nodes. */
 static int32_t gen_count(const int32_t j_ch[HEV_EM_COUNT]) { return (j_ch[HEV_EM_P1] != 0) + (j_ch[HEV_EM_P0] != 0); }
 
+/* At rest, idling in neutral: the machines on the ICE shaft generate
+ * (j_ch of P1 and P0, whatever the modes say). */
+static void idle_generators(const hev__powertrain *pt, int32_t j_gen[HEV_EM_COUNT]) {
+  memset(j_gen, 0, HEV_EM_COUNT * sizeof *j_gen);
+  j_gen[HEV_EM_P1] = pt->layout.has_em[HEV_EM_P1];
+  j_gen[HEV_EM_P0] = pt->layout.has_em[HEV_EM_P0];
+}
+
 /* The series drive's traction parts of mode, one per gear (none, or each
  * of a P2 machine's), at hs->traction[first ...]: they do not depend on the
  * ICE, and every series column's candidates take theirs (eval_1, plan_v).
@@ -258,9 +266,8 @@ static void deepen(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column 
   const hev__availability *a = &pt->avail[c->mode];
   switch (c->kind) {
   case HEV__COL_IDLE: {
-    int32_t j_gen[HEV_EM_COUNT] = {0};
-    j_gen[HEV_EM_P1] = pt->layout.has_em[HEV_EM_P1];
-    j_gen[HEV_EM_P0] = pt->layout.has_em[HEV_EM_P0];
+    int32_t j_gen[HEV_EM_COUNT];
+    idle_generators(pt, j_gen);
     ice_at(pt, ice->idle_speed_radps, c);
     gen_nodes(pt, hs, j_gen, c->w_ice, c);
     c->p_gen_max = 0.0;
@@ -338,9 +345,8 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
     /* idling with the clutch open, the ICE drives only the machines on its
      * shaft: decoupled from the wheels, the series path */
     hev__column *c = column(cols, &n, HEV__COL_IDLE, HEV__PM_SERIES);
-    int32_t j_gen[HEV_EM_COUNT] = {0};
-    j_gen[HEV_EM_P1] = pt->layout.has_em[HEV_EM_P1];
-    j_gen[HEV_EM_P0] = pt->layout.has_em[HEV_EM_P0];
+    int32_t j_gen[HEV_EM_COUNT];
+    idle_generators(pt, j_gen);
     c->w_ice = ice->idle_speed_radps;
     c->n_gen = gen_count(j_gen);
     c->n_levels = c->n_gen > 0 ? HEV__HYBRID_REGEN_LEVELS : 1;

@@ -29,17 +29,22 @@ file(WRITE "${HEV_WORK}/calibrated.json" "${veh}")
 hev_exec(k 0 check calibrated.json)
 hev_exec(r 0 run --vehicle calibrated.json --json)
 
+# hev_samples_refused(WHAT FILE CONTENT TEXT): FILE written with CONTENT,
+# `hevsim calibrate WHAT FILE` exits 3 and its message contains TEXT.
+function(hev_samples_refused what file content text)
+  file(WRITE "${HEV_WORK}/${file}" "${content}")
+  hev_exec(sr 3 calibrate ${what} ${file})
+  hev_contains("calibrate ${what} ${file}" "${sr_err}" "${text}")
+endfunction()
+
 hev_exec(m 3 calibrate ice "${HEV_WORK}/missing.csv")
 hev_contains("calibrate missing file" "${m_err}" "missing.csv" "cannot open")
-file(WRITE "${HEV_WORK}/no_fuel.csv" "speed_rpm,torque_Nm\n1000,50\n")
-hev_exec(h 3 calibrate ice no_fuel.csv)
-hev_contains("calibrate header" "${h_err}" "no_fuel.csv:1: the header has no column fuel_g_per_s")
-file(WRITE "${HEV_WORK}/bad_number.csv" "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\n1200,abc,1.3\n")
-hev_exec(b 3 calibrate ice bad_number.csv)
-hev_contains("calibrate bad number" "${b_err}" "bad_number.csv:3:2 (torque_Nm): not a number: 'abc'")
-file(WRITE "${HEV_WORK}/few.csv" "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\n2000,80,2.0\n")
-hev_exec(f 3 calibrate ice few.csv)
-hev_contains("calibrate too few" "${f_err}" "2 samples are too few for a 10 x 10 grid")
+hev_samples_refused(ice no_fuel.csv "speed_rpm,torque_Nm\n1000,50\n"
+                    "no_fuel.csv:1: the header has no column fuel_g_per_s")
+hev_samples_refused(ice bad_number.csv "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\n1200,abc,1.3\n"
+                    "bad_number.csv:3:2 (torque_Nm): not a number: 'abc'")
+hev_samples_refused(ice few.csv "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\n2000,80,2.0\n"
+                    "2 samples are too few for a 10 x 10 grid")
 hev_exec(u 2 calibrate motor x.csv)
 hev_contains("calibrate unknown" "${u_err}" "what to calibrate: 'ice' (the fuel map) or 'battery'")
 hev_exec(g 2 calibrate ice "${FIX}/ice_samples.csv" --grid 1)
@@ -54,9 +59,8 @@ if(NOT n_s EQUAL 5 OR NOT n_v EQUAL 5 OR NOT n_r EQUAL 5)
   message(SEND_ERROR "calibrate battery --grid 5: ${n_s} SoC nodes, ${n_v} voltages, ${n_r} resistances")
 endif()
 hev_matches("calibrate battery report" "${bt_err}" "^hevsim: fit: 899 samples, 15 unknowns, rms residual [0-9.e+-]+ V")
-file(WRITE "${HEV_WORK}/no_voltage.csv" "time_s,current_A\n0,1\n")
-hev_exec(bv 3 calibrate battery no_voltage.csv)
-hev_contains("calibrate battery header" "${bv_err}" "the header has no column voltage_V (it needs time_s, current_A, voltage_V)")
+hev_samples_refused(battery no_voltage.csv "time_s,current_A\n0,1\n"
+                    "the header has no column voltage_V (it needs time_s, current_A, voltage_V)")
 hev_exec(bs 2 calibrate ice "${FIX}/ice_samples.csv" --initial-soc 0.5)
 hev_contains("calibrate ice --initial-soc" "${bs_err}" "--initial-soc needs a number within [0, 1] (battery only)")
 
@@ -93,42 +97,31 @@ set(ice_hdr "speed_rpm,torque_Nm,fuel_g_per_s")
 hev_exec(bom 0 calibrate ice "${FIX}/ice_samples_bom.csv" --grid 3)
 hev_matches("calibrate BOM" "${bom_err}" "^hevsim: fit: 12 samples, 3 x 3 nodes")
 # a column given twice: the later would silently win
-file(WRITE "${HEV_WORK}/dup.csv" "${ice_hdr},speed_rpm\n1000,50,1.2,0\n")
-hev_exec(dup 3 calibrate ice dup.csv)
-hev_contains("calibrate duplicate column" "${dup_err}" "dup.csv:1:4 (speed_rpm): duplicate column, also field 1")
+hev_samples_refused(ice dup.csv "${ice_hdr},speed_rpm\n1000,50,1.2,0\n"
+                    "dup.csv:1:4 (speed_rpm): duplicate column, also field 1")
 # what strtod reads beyond decimal notation
-file(WRITE "${HEV_WORK}/hex.csv" "${ice_hdr}\n1000,50,1.2\n0x10,50,1.2\n")
-hev_exec(hex 3 calibrate ice hex.csv)
-hev_contains("calibrate hexadecimal" "${hex_err}" "hex.csv:3:1 (speed_rpm): not a decimal number: '0x10'")
-file(WRITE "${HEV_WORK}/inf.csv" "time_s,current_A,voltage_V\n0,1,260\n1,inf,260\n")
-hev_exec(inf 3 calibrate battery inf.csv)
-hev_contains("calibrate inf" "${inf_err}" "inf.csv:3:2 (current_A): value must be a finite number, got inf")
+hev_samples_refused(ice hex.csv "${ice_hdr}\n1000,50,1.2\n0x10,50,1.2\n"
+                    "hex.csv:3:1 (speed_rpm): not a decimal number: '0x10'")
+hev_samples_refused(battery inf.csv "time_s,current_A,voltage_V\n0,1,260\n1,inf,260\n"
+                    "inf.csv:3:2 (current_A): value must be a finite number, got inf")
 # a row of more or fewer fields than the header
-file(WRITE "${HEV_WORK}/extra.csv" "${ice_hdr}\n1000,50,1.2\n1100,50,1.3,99,99\n")
-hev_exec(ex 3 calibrate ice extra.csv)
-hev_contains("calibrate extra fields" "${ex_err}" "extra.csv:3:4: expected 3 fields (as the header on line 1), got 5")
-file(WRITE "${HEV_WORK}/short.csv" "time_s,${ice_hdr}\n0,1000,50,1.2\n1,1000,50\n")
-hev_exec(sh 3 calibrate ice short.csv)
-hev_contains("calibrate missing field" "${sh_err}"
-             "short.csv:3:4: missing field; expected 4 fields (as the header on line 1), got 3")
+hev_samples_refused(ice extra.csv "${ice_hdr}\n1000,50,1.2\n1100,50,1.3,99,99\n"
+                    "extra.csv:3:4: expected 3 fields (as the header on line 1), got 5")
+hev_samples_refused(ice short.csv "time_s,${ice_hdr}\n0,1000,50,1.2\n1,1000,50\n"
+                    "short.csv:3:4: missing field; expected 4 fields (as the header on line 1), got 3")
 # physical lines: blank lines, and a quoted field over two lines, counted
-file(WRITE "${HEV_WORK}/lines.csv" "${ice_hdr},note\n\n1000,50,1.2,\"two\nlines\"\n\n1200,abc,1.3,x\n")
-hev_exec(ln 3 calibrate ice lines.csv)
-hev_contains("calibrate line numbers" "${ln_err}" "lines.csv:6:2 (torque_Nm): not a number: 'abc'")
-file(WRITE "${HEV_WORK}/unterminated.csv" "${ice_hdr}\n1000,50,1.2\n\"1000\n")
-hev_exec(un 3 calibrate ice unterminated.csv)
-hev_contains("calibrate unterminated quote" "${un_err}" "unterminated.csv:3: unterminated quoted field")
-file(WRITE "${HEV_WORK}/empty.csv" "")
-hev_exec(em 3 calibrate ice empty.csv)
-hev_contains("calibrate empty file" "${em_err}" "empty.csv:1: empty file, expected a header row naming the columns")
+hev_samples_refused(ice lines.csv "${ice_hdr},note\n\n1000,50,1.2,\"two\nlines\"\n\n1200,abc,1.3,x\n"
+                    "lines.csv:6:2 (torque_Nm): not a number: 'abc'")
+hev_samples_refused(ice unterminated.csv "${ice_hdr}\n1000,50,1.2\n\"1000\n"
+                    "unterminated.csv:3: unterminated quoted field")
+hev_samples_refused(ice empty.csv ""
+                    "empty.csv:1: empty file, expected a header row naming the columns")
 # lines end at CR, LF or CRLF: a CR-only file has its lines numbered too
 string(ASCII 13 cr)
-file(WRITE "${HEV_WORK}/cr.csv" "${ice_hdr}${cr}1000,50,1.2${cr}1100,abc,1.3${cr}")
-hev_exec(cro 3 calibrate ice cr.csv)
-hev_contains("calibrate CR-only lines" "${cro_err}" "cr.csv:3:2 (torque_Nm): not a number: 'abc'")
-file(WRITE "${HEV_WORK}/crlf.csv" "${ice_hdr}${cr}\n1000,50,1.2${cr}\n1100,abc,1.3${cr}\n")
-hev_exec(crl 3 calibrate ice crlf.csv)
-hev_contains("calibrate CRLF lines" "${crl_err}" "crlf.csv:3:2 (torque_Nm): not a number: 'abc'")
+hev_samples_refused(ice cr.csv "${ice_hdr}${cr}1000,50,1.2${cr}1100,abc,1.3${cr}"
+                    "cr.csv:3:2 (torque_Nm): not a number: 'abc'")
+hev_samples_refused(ice crlf.csv "${ice_hdr}${cr}\n1000,50,1.2${cr}\n1100,abc,1.3${cr}\n"
+                    "crlf.csv:3:2 (torque_Nm): not a number: 'abc'")
 # --grid in decimal digits only
 foreach(g " 8" "+8" "8x+6" "8x" "x8")
   hev_exec(gr 2 calibrate ice "${FIX}/ice_samples.csv" --grid "${g}")
