@@ -1,6 +1,7 @@
 # libhevsim: the two commands of the README, on Debian 12 from a clean clone.
 #
-#   make run     build (Release) and simulate the "conventional" preset over WLTC class 3b
+#   make run     build (Release) and run `hevsim run` on its built-in default: the
+#                powersplit-full-hatchback preset over WLTC class 3b
 #   make test    the whole check suite (what CI runs):
 #                  1. -Werror build, ctest (the Python package's pytest tests too)
 #                  2. AddressSanitizer + UndefinedBehaviorSanitizer build (gcc), ctest
@@ -46,7 +47,7 @@ MAKEFLAGS += --no-print-directory
 run: deps
 	$(CMAKE) -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DHEVSIM_WERROR=OFF
 	$(CMAKE) --build $(BUILD_DIR) -j $(JOBS) --target hevsim_cli
-	$(BUILD_DIR)/hevsim run --preset conventional --cycle wltc3b
+	$(BUILD_DIR)/hevsim run
 
 # The API reference; `make test` checks that Doxygen has no warning about it.
 doc: deps
