@@ -28,7 +28,8 @@ struct hev__fleet_reader {
   int skip;      /* count rows, keep nothing */
   long line;     /* 1-based line being read */
   long row_line; /* the line where the row being read began */
-  int after_lf;  /* the last byte fed was a LF (line is then one past the file's last) */
+  int after_eol; /* the last byte fed ended a line (line is then one past the file's last) */
+  int after_cr;  /* ... and it was a CR: a LF next is the same line end (CRLF) */
   int skip_line; /* after a malformed row: drop bytes up to the next line end */
   int32_t row_fields; /* fields of the row being read so far */
   char bad[96];  /* why the row being read is malformed, "" when it is not */
@@ -193,8 +194,11 @@ static void feed(hev__fleet_reader *r, int32_t want) {
         r->skip_line = !ends_line; /* resynchronise at the next line end */
       }
     }
-    r->after_lf = s[len - 1] == '\n';
-    if (r->after_lf) r->line++;
+    /* lines end at LF, CR or CRLF, as libcsv ends rows */
+    char last = s[len - 1];
+    if (last == '\r' || (last == '\n' && !r->after_cr)) r->line++;
+    r->after_eol = last == '\r' || last == '\n';
+    r->after_cr = last == '\r';
     r->block_pos += len;
     if (!had_header && r->header_done) break;
   }
@@ -225,7 +229,7 @@ static int fill(hev__fleet_reader *r, int32_t want) {
         } else {
           char why[sizeof r->bad];
           snprintf(why, sizeof why, "quoted field %d is not closed by the end of the file", (int)r->row_fields + 1);
-          end_row(r, why, r->after_lf ? r->line - 1 : r->line);
+          end_row(r, why, r->after_eol ? r->line - 1 : r->line);
           parser_start(r);
         }
       }

@@ -116,7 +116,7 @@ static int teardown(void **state) {
                                       "stop.csv.partial.journal", "torn.csv.partial", "torn.csv.partial.journal",
                                       "bad.csv.partial", "bad.csv.partial.journal", "mal.csv", "mal1.csv",
                                       "mal2.csv", "mal4.csv", "malstop.csv", "malp.csv", "victim.csv",
-                                      "victim.link", "v.csv.partial", "v.csv.part-1-of-2"};
+                                      "victim.link", "v.csv.partial", "v.csv.part-1-of-2", "cr.csv", "cr_out.csv"};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) remove(path(names[i]));
   return rmdir(dir) == 0 ? 0 : -1;
 }
@@ -536,6 +536,35 @@ static void run_mal(const char *out, const hev_fleet_options *o, hev_fleet_repor
   hev_context_destroy(ctx);
 }
 
+/* Lines end at LF, CR or CRLF, as libcsv ends rows: a malformed row's
+ * message names its physical line with any of them. */
+static void line_numbers_with_cr_and_crlf(void **state) {
+  (void)state;
+  static const char *const eol[] = {"\n", "\r", "\r\n"};
+  for (size_t e = 0; e < sizeof eol / sizeof eol[0]; e++) {
+    char text[512];
+    snprintf(text, sizeof text, "id,base,mass_kg%sok1,conventional,1600%s%sbad\"q,conventional,1600%sok2,conventional,1700%s",
+             eol[e], eol[e], eol[e], eol[e], eol[e]);
+    write_file("cr.csv", text);
+    hev_context *ctx;
+    assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+    hev_fleet_options o = options(1, 0);
+    hev_fleet_report rep = {0};
+    rep.struct_size = sizeof rep;
+    assert_int_equal(hev_fleet_run(ctx, path("cr.csv"), path("cr_out.csv"), &o, &rep), HEV_OK);
+    hev_context_destroy(ctx);
+    assert_int_equal(rep.rows, 3);
+    char *out = read_file(path("cr_out.csv"), NULL);
+    assert_non_null(out);
+    char buf[1024];
+    /* the blank line counts: the bad row is on line 4 */
+    CONTAINS(line_of(out, 2, ",us06,", buf, sizeof buf), "row 2, line 4: malformed CSV: a quote in unquoted field 1");
+    CONTAINS(line_of(out, 1, ",us06,", buf, sizeof buf), ",ok,,");
+    CONTAINS(line_of(out, 3, ",us06,", buf, sizeof buf), ",ok,,");
+    free(out);
+  }
+}
+
 /* Each malformed row is one row with status parse naming its row, its id
  * when it was read and its lines; the rows after it all run; the same bytes
  * for any threads and chunks, stopped and resumed, and in parts. */
@@ -663,6 +692,7 @@ int main(void) {
       cmocka_unit_test(refused_inputs_say_why),
       cmocka_unit_test(merge_refusals),
       cmocka_unit_test(malformed_lines_fail_their_rows_only),
+      cmocka_unit_test(line_numbers_with_cr_and_crlf),
       cmocka_unit_test(output_over_the_fleet_file_is_refused),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
