@@ -88,6 +88,7 @@ static inline hk_shape hev__shape_of(const hev__column *c, int32_t kind) {
 #define MFALSE 0
 #define ANY(m) (m)
 #define PICK(m, a, b) ((m) ? (a) : (b))
+#define LOAD(p) (*(p))
 #define OP(stmt) \
   do {           \
     if (op) {    \
@@ -120,6 +121,7 @@ static inline hk_shape hev__shape_of(const hev__column *c, int32_t kind) {
 #define MFALSE hev__false()
 #define ANY(m) hev__any(m)
 #define PICK(m, a, b) hev__pick_lanes((m), (a), (b))
+#define LOAD(p) hev__load(p)
 #define OP(stmt) \
   do {           \
   } while (0)
@@ -258,12 +260,14 @@ HOT V FN(engine_side)(V p, double eta) { return PICK(GE(p, 0.0), p / eta, p * et
 /* The ICE at the column's speed w and torque T (power p), fuel from the
  * column's map row; infeasible above full load, not preferred within the
  * torque reserve (every mode in which the ICE runs keeps the same reserve,
- * docs/model/hybrid.md). fuel_cut: dragged, no fuel. */
+ * docs/model/hybrid.md). fuel_cut: dragged, no fuel. fuel_pre: the map's
+ * fuel at T looked up before (the grid's table, hev__hybrid_grid_fill:
+ * the same code on the same T), NULL: looked up here. */
 HOT void FN(ice_put)(const hev__powertrain *pt, const hev__column *c, double w, V T, V p, M fuel_cut,
-                     FN(hk_cand) *restrict r OPARG) {
+                     const double *fuel_pre, FN(hk_cand) *restrict r OPARG) {
   r->ice_on = 1;
   r->ice_power_W = p;
-  V fuel_map = FN(ice_fuel)(&pt->ice, &c->row, T);
+  V fuel_map = fuel_pre ? LOAD(fuel_pre) : FN(ice_fuel)(&pt->ice, &c->row, T);
   r->fuel_map_g_per_s = SEL(fuel_cut, SPLAT(0.0), fuel_map); /* kept by a search's memo */
   r->fuel_g_per_s = SEL(fuel_cut, SPLAT(0.0), c->fuel_factor * fuel_map);
   r->feasible = ANDNOT(r->feasible, GT(T, c->t_lim));
@@ -408,7 +412,7 @@ HOT void FN(parallel_plan)(const hev__powertrain *pt, const hev__hybrid_step *hs
                            V p_ice, M fuel_cut, V absorb, FN(hk_plan) *restrict pl, FN(hk_cand) *restrict r OPARG) {
   double slip_factor = c->slip_factor; /* the clutch passes torque: power scales with speed */
   V T = p_ice * c->inv_w_ice;
-  FN(ice_put)(pt, c, c->w_ice, T, p_ice, fuel_cut, r OPPASS);
+  FN(ice_put)(pt, c, c->w_ice, T, p_ice, fuel_cut, NULL, r OPPASS);
   FN(ice_reserve)(c, T, r);
   /* Input side: P2 at w_in, P1 and P0 on the crank (their power passes the
    * clutch), against the demand at the gearbox input. */
@@ -447,19 +451,20 @@ HOT void FN(parallel_plan)(const hev__powertrain *pt, const hev__hybrid_step *hs
 }
 
 /* The ICE at the column's speed and power p_ice driving the generators on
- * its shaft (the slots). */
+ * its shaft (the slots); fuel_pre as for ice_put. */
 HOT void FN(series_plan)(const hev__powertrain *pt, const hev__column *c, hk_shape sh, V p_ice,
-                         FN(hk_plan) *restrict pl, FN(hk_cand) *restrict r OPARG) {
+                         const double *fuel_pre, FN(hk_plan) *restrict pl, FN(hk_cand) *restrict r OPARG) {
   V T = p_ice * c->inv_w_ice;
-  FN(ice_put)(pt, c, c->w_ice, T, p_ice, MFALSE, r OPPASS);
+  FN(ice_put)(pt, c, c->w_ice, T, p_ice, MFALSE, fuel_pre, r OPPASS);
   FN(ice_reserve)(c, T, r);
   V left = FN(spread)(c->gen, sh.n_gen, -p_ice, pl->given, SPLAT(1.0));
   r->feasible = ANDNOT(r->feasible, LT(left, -1e-6)); /* the generators cannot take the ICE's power */
 }
 
-/* Slots: the planetary machine, then the output machines. */
+/* Slots: the planetary machine, then the output machines; fuel_pre as for
+ * ice_put. */
 HOT void FN(split_plan)(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, hk_shape sh,
-                        V T_ice, FN(hk_plan) *restrict pl, FN(hk_cand) *restrict r OPARG) {
+                        V T_ice, const double *fuel_pre, FN(hk_plan) *restrict pl, FN(hk_cand) *restrict r OPARG) {
   /* The planetary machine: speed by eq. 6 (looked up with the column),
    * reaction torque by eq. 5. */
   pl->t_pla = T_ice * c->pla_k;
@@ -472,7 +477,7 @@ HOT void FN(split_plan)(const hev__powertrain *pt, const hev__hybrid_step *hs, c
     return;
   }
 #endif
-  FN(ice_put)(pt, c, c->w_ice, T_ice, T_ice * c->w_ice, MFALSE, r OPPASS);
+  FN(ice_put)(pt, c, c->w_ice, T_ice, T_ice * c->w_ice, MFALSE, fuel_pre, r OPPASS);
   FN(ice_reserve)(c, T_ice, r);
   /* The ring gives tau / (1 + tau) T_ICE at the final-drive input; the
    * output machines fill the rest. */
@@ -530,5 +535,6 @@ HOT void FN(slot)(const hev__powertrain *pt, const hev__column *c, hk_shape sh, 
 #undef MFALSE
 #undef ANY
 #undef PICK
+#undef LOAD
 #undef SPLAT_ANY
 #undef FINITE

@@ -41,19 +41,20 @@ HOT void plan_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
   for (int k = 0; k < LANES; k++) gear[k] = c->gear;
   switch (sh.kind) {
   case HEV__COL_SERIES: {
-    double kk[LANES], sum_el[LANES];
+    double kk[LANES], sum_el[LANES], fuel[LANES];
     int32_t feasible[LANES];
     for (int k = 0; k < LANES; k++) {
       int32_t g = c->first_traction + (l + k) % c->n_tractions;
       const hev__cand *t = &hs->trac_cand[g];
       kk[k] = (double)((l + k) / c->n_tractions);
+      if (c->fuel_grid) fuel[k] = c->fuel_grid[(l + k) / c->n_tractions];
       feasible[k] = t->feasible;
       sum_el[k] = t->sum_el_W;
       gear[k] = t->gear;
     }
     r->feasible = hev__mask(feasible);
     r->sum_el_W = hev__load(sum_el);
-    series_plan_v(pt, c, sh, c->t_max * c->w_ice * (hev__load(kk) / n_power_1), pl, r);
+    series_plan_v(pt, c, sh, c->t_max * c->w_ice * (hev__load(kk) / n_power_1), c->fuel_grid ? fuel : NULL, pl, r);
     break;
   }
   case HEV__COL_PARALLEL:
@@ -71,7 +72,7 @@ HOT void plan_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
     parallel_plan_v(pt, hs, c, sh, hev__load(p_ice), hev__mask(cut), hev__load(absorb), pl, r);
     break;
   }
-  default: split_plan_v(pt, hs, c, sh, c->t_max * (level / n_power_1), pl, r); break;
+  default: split_plan_v(pt, hs, c, sh, c->t_max * (level / n_power_1), c->fuel_grid ? c->fuel_grid + l : NULL, pl, r); break;
   }
 }
 

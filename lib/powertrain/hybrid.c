@@ -160,7 +160,7 @@ HOT void idle_charge(const hev__powertrain *pt, const hev__column *c, int32_t le
   double given[2] = {0, 0};
   spread_1(c->gen, c->n_gen, -p_gen, given, 1.0);
   for (int32_t i = 0; i < c->n_gen; i++) em_set_1(pt, c->gen[i], given[i], r, op);
-  ice_put_1(pt, c, w, p_gen / w, p_gen, 0, r, op);
+  ice_put_1(pt, c, w, p_gen / w, p_gen, 0, NULL, r, op);
 }
 
 /* ------------------------------------------------------------- columns */
@@ -176,8 +176,17 @@ static hev__column *column(hev__column *cols, int32_t *n, int32_t kind, int32_t 
   c->w_in = c->w_ice = c->t_max = c->t_lim = c->t_pref = c->p_max = c->p_gen_max = c->p_drag = 0.0;
   c->slip_factor = 1.0;
   c->inv_w_ice = c->pla_k = c->ring_k = 0.0;
+  c->grid_speed = -1;
+  c->fuel_grid = NULL;
   c->ice_on = kind != HEV__COL_STOP && kind != HEV__COL_ELECTRIC;
   return c;
+}
+
+/* ICE speed i of the series and split columns (idle .. rated). */
+static double grid_speed(const hev__powertrain *pt, int32_t i) {
+  const hev__ice *ice = &pt->ice;
+  return ice->idle_speed_radps +
+         (ice->rated_speed_radps - ice->idle_speed_radps) * (double)i / (double)(pt->n_ice_speed - 1);
 }
 
 /* The ICE at speed w: map row and full-load torque, for a column. */
@@ -258,6 +267,49 @@ static int32_t traction_parts(const hev__powertrain *pt, hev__hybrid_step *hs, i
   return k - first;
 }
 
+/* ------------------------------------------------------ the ICE's grid */
+
+/* The series and split columns' ICE speeds are the grid's (grid_speed),
+ * their levels the same at every step, and so is the map's fuel at each:
+ * a table per vehicle (hev__powertrain.grid_fuel). A row holds the
+ * column's levels and the lanes past its end (at most 3, and a series
+ * column's level k is candidate k * n_tractions + gear). */
+static int32_t grid_stride(const hev__powertrain *pt) { return (pt->n_ice_power + 3 + 3) / 4 * 4; }
+
+static int grid_has(const hev__powertrain *pt, int32_t split) {
+  return pt->hybrid && hev__layout_has_mode(&pt->layout, split ? HEV__PM_SPLIT : HEV__PM_SERIES);
+}
+
+size_t hev__hybrid_grid_size(const hev__powertrain *pt) {
+  size_t row = (size_t)pt->n_ice_speed * (size_t)grid_stride(pt);
+  return row * (size_t)(grid_has(pt, 0) + grid_has(pt, 1));
+}
+
+/* Each entry is what the candidate's plan looked up: ice_fuel_1 on the
+ * column's map row at the torque series_plan and split_plan compute for
+ * the level (the lanes give the same bits, test_candidates). */
+void hev__hybrid_grid_fill(hev__powertrain *pt, double *mem) {
+  double n_power_1 = (double)(pt->n_ice_power - 1);
+  pt->grid_stride = grid_stride(pt);
+  for (int32_t split = 0; split < 2; split++) {
+    pt->grid_fuel[split] = NULL;
+    if (!grid_has(pt, split)) continue;
+    pt->grid_fuel[split] = mem;
+    for (int32_t i = 0; i < pt->n_ice_speed; i++) {
+      hev__column c;
+      ice_at(pt, grid_speed(pt, i), &c);
+      for (int32_t k = 0; k < pt->grid_stride; k++) {
+        double T = split ? c.t_max * ((double)k / n_power_1) : c.t_max * c.w_ice * ((double)k / n_power_1) * c.inv_w_ice;
+        *mem++ = ice_fuel_1(&pt->ice, &c.row, T);
+      }
+    }
+  }
+}
+
+static const double *grid_row(const hev__powertrain *pt, int32_t split, int32_t i) {
+  return pt->grid_fuel[split] && i >= 0 ? pt->grid_fuel[split] + (size_t)i * (size_t)pt->grid_stride : NULL;
+}
+
 /* Column c of the step's outline in full: what depends on its speeds (the
  * ICE's map row and full load, its machines' nodes, a split's planetary
  * machine), from the outline's kind, mode, gear and speeds alone. */
@@ -289,6 +341,7 @@ static void deepen(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column 
     if (!hs->traction_ready) traction_parts(pt, hs, c->mode, c->first_traction, 0);
     ice_at(pt, c->w_ice, c);
     gen_nodes(pt, hs, a->j_ch, c->w_ice, c);
+    c->fuel_grid = grid_row(pt, 0, c->grid_speed);
     break;
   case HEV__COL_SPLIT:
     ice_at(pt, c->w_ice, c);
@@ -298,6 +351,7 @@ static void deepen(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column 
                    pt->planetary.sun_reduction * hev__pla_sun_speed(&pt->planetary, c->w_ice, hs->w_fd), &c->pla_row);
     c->pla_k = hev__pla_machine_torque(&pt->planetary, 1.0); /* eq. 5 is linear in the ICE torque */
     c->ring_k = hev__pla_output_torque(&pt->planetary, 1.0) * hs->w_fd;
+    c->fuel_grid = grid_row(pt, 1, c->grid_speed);
     break;
   default: break; /* at rest with the ICE stopped: nothing turns */
   }
@@ -400,8 +454,8 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
     }
     for (int32_t i = 0; i < pt->n_ice_speed; i++) {
       hev__column *c = column(cols, &n, mode == HEV__PM_SERIES ? HEV__COL_SERIES : HEV__COL_SPLIT, mode);
-      c->w_ice =
-          ice->idle_speed_radps + (ice->rated_speed_radps - ice->idle_speed_radps) * (double)i / (double)(pt->n_ice_speed - 1);
+      c->w_ice = grid_speed(pt, i);
+      c->grid_speed = i;
       if (mode == HEV__PM_SERIES) {
         c->n_gen = gen_count(a->j_ch);
         c->first_traction = first_trac;
@@ -442,7 +496,10 @@ HOT void eval_1(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
     r->feasible = t->feasible != 0;
     r->gear = t->gear;
     r->sum_el_W = t->sum_el_W;
-    series_plan_1(pt, c, sh, c->t_max * c->w_ice * ((double)k / n_power_1), &pl, r, op);
+    /* the search takes the map's fuel from the grid's table, the full
+     * evaluation (op) looks it up: test_candidates compares the two */
+    series_plan_1(pt, c, sh, c->t_max * c->w_ice * ((double)k / n_power_1), c->fuel_grid && !op ? c->fuel_grid + k : NULL,
+                  &pl, r, op);
   } else {
     if (op) op_init(op, c->mode);
     switch (kind) {
@@ -462,7 +519,10 @@ HOT void eval_1(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
                       1.0 - (double)l / (double)(HEV__HYBRID_REGEN_LEVELS - 1), &pl, r, op);
       break;
     }
-    case HEV__COL_SPLIT: split_plan_1(pt, hs, c, sh, c->t_max * ((double)level / n_power_1), &pl, r, op); break;
+    case HEV__COL_SPLIT:
+      split_plan_1(pt, hs, c, sh, c->t_max * ((double)level / n_power_1),
+                   c->fuel_grid && !op ? c->fuel_grid + level : NULL, &pl, r, op);
+      break;
     default: r->feasible = 0; break;
     }
   }

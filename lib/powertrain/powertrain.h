@@ -55,6 +55,14 @@ typedef struct hev__powertrain {
   int32_t n_ice_power;       /* ICE power levels per speed (0 .. full load), candidate grid */
   int32_t n_ice_speed;       /* ICE speeds for series and split modes (idle .. rated) */
   int32_t lanes;             /* candidates the search costs at a time: 1, or 4 (hev__hybrid_lanes_available) */
+  /* The ICE map's fuel rate at the series and split columns' candidates:
+   * their ICE speeds (idle .. rated) and torques are the same at every
+   * step, so the map is looked up once per vehicle (hev__hybrid_grid_fill)
+   * instead of once per candidate and step. Row i (ICE speed i) at
+   * i * grid_stride, level k of the ICE power (series) or torque (split) at
+   * k; [0] series, [1] split; NULL where the vehicle has no such mode. */
+  const double *grid_fuel[2];
+  int32_t grid_stride;
 } hev__powertrain;
 
 /* One candidate operating point: everything needed to carry the step out
@@ -204,6 +212,8 @@ typedef struct hev__column {
   double p_drag;          /* overrun: power the dragged ICE absorbs (< 0) */
   double p_gen_max;       /* idle: what the generators can absorb */
   hev__ice_row row;       /* the ICE map row at w_ice */
+  int32_t grid_speed;     /* series, split: the ICE speed's index in the grid (0 .. n_ice_speed - 1) */
+  const double *fuel_grid; /* series, split: the map's fuel at each ICE level, hev__powertrain.grid_fuel's row (NULL: look it up) */
   double fuel_factor;     /* on the map's fuel: the cold-start factor of the step (1 when warm) */
   /* machines: input side (P2 at the gearbox input, P1/P0 on the crank),
    * output side (P3 at the final-drive input, then P4 at the wheels) */
@@ -302,6 +312,10 @@ static inline int hev__replay_beyond(const hev__cost_bound *bound, double fuel, 
   double b_p = bound->s_per_lhv * p, tol = 1e-12 * (fabs(fuel) + fabs(b_p) + fabs(bound->cost));
   return (fuel + b_p) - bound->cost > tol; /* NaN: no */
 }
+/* Doubles the grid's fuel table of pt needs (0: no series or split mode),
+ * and the table filled into mem, pointed to by pt->grid_fuel. */
+size_t hev__hybrid_grid_size(const hev__powertrain *pt);
+void hev__hybrid_grid_fill(hev__powertrain *pt, double *mem);
 /* Lay out the columns of demand d with the battery at soc over dt_s (room
  * for hev__hybrid_max_columns(pt)); returns how many. ice_fuel_factor (>= 1,
  * 1 when warm) multiplies the ICE map's fuel rate in every candidate: the

@@ -164,6 +164,9 @@ void hev__vehicle_release(struct hev_vehicle *v) {
   hev__free(&v->alloc, v->cand_mem);
   hev__free(&v->alloc, v->cand.lanes);
   v->cand.lanes = NULL;
+  hev__free(&v->alloc, v->grid_mem);
+  v->grid_mem = NULL;
+  v->pt.grid_fuel[0] = v->pt.grid_fuel[1] = NULL;
   hev__cycle_free(v->procedure_cycle);
   v->procedure_cycle = NULL;
   hev__cvode_free(v->cvode);
@@ -240,8 +243,12 @@ static int build_hybrid(struct hev_vehicle *v, const struct hev_spec *s, hev__ve
   pt->lanes = hev__hybrid_lanes_available();
   size_t lane_bytes = hev__hybrid_lane_bytes(pt);
   v->cand.lanes = lane_bytes ? hev__calloc(&v->alloc, 1, lane_bytes) : NULL;
-  if (!v->cols || !v->hstep || !v->hstep->nodes || !v->cand_mem || (lane_bytes && !v->cand.lanes))
+  size_t grid = hev__hybrid_grid_size(pt);
+  v->grid_mem = grid ? hev__calloc(&v->alloc, grid, sizeof(double)) : NULL;
+  if (!v->cols || !v->hstep || !v->hstep->nodes || !v->cand_mem || (lane_bytes && !v->cand.lanes) ||
+      (grid && !v->grid_mem))
     return hev__fail(err, HEV_ERR_NOMEM, "out of memory for the candidate workspace (%d columns)", (int)n_cols);
+  hev__hybrid_grid_fill(pt, v->grid_mem);
   double *dbl = v->cand_mem; /* the doubles first, so every array is aligned */
   v->cand.fuel_g_per_s = dbl;
   v->cand.battery_power_W = dbl + n_lev;
