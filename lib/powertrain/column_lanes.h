@@ -41,20 +41,19 @@ HOT void plan_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
   for (int k = 0; k < LANES; k++) gear[k] = c->gear;
   switch (sh.kind) {
   case HEV__COL_SERIES: {
-    double kk[LANES], sum_el[LANES], fuel[LANES];
+    double kk[LANES], sum_el[LANES];
     int32_t feasible[LANES];
     for (int k = 0; k < LANES; k++) {
       int32_t g = c->first_traction + (l + k) % c->n_tractions;
       const hev__cand *t = &hs->trac_cand[g];
       kk[k] = (double)((l + k) / c->n_tractions);
-      if (c->fuel_grid) fuel[k] = c->fuel_grid[(l + k) / c->n_tractions];
       feasible[k] = t->feasible;
       sum_el[k] = t->sum_el_W;
       gear[k] = t->gear;
     }
     r->feasible = hev__mask(feasible);
     r->sum_el_W = hev__load(sum_el);
-    series_plan_v(pt, c, sh, c->t_max * c->w_ice * (hev__load(kk) / n_power_1), c->fuel_grid ? fuel : NULL, pl, r);
+    series_plan_v(pt, c, sh, c->t_max * c->w_ice * (hev__load(kk) / n_power_1), NULL, pl, r);
     break;
   }
   case HEV__COL_PARALLEL:
@@ -72,7 +71,7 @@ HOT void plan_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
     parallel_plan_v(pt, hs, c, sh, hev__load(p_ice), hev__mask(cut), hev__load(absorb), pl, r);
     break;
   }
-  default: split_plan_v(pt, hs, c, sh, c->t_max * (level / n_power_1), c->fuel_grid ? c->fuel_grid + l : NULL, pl, r); break;
+  default: split_plan_v(pt, hs, c, sh, c->t_max * (level / n_power_1), c->grid.fuel ? c->grid.fuel + l : NULL, pl, r); break;
   }
 }
 
@@ -102,6 +101,59 @@ size_t LANE_ENTRY(hev__hybrid_lane_bytes)(const hev__powertrain *pt) {
   return blocks * sizeof(lane_block) + 64; /* and room to align */
 }
 
+/* A series column whose ICE speed is the grid's (its row of the grid's
+ * tables, hev__grid_row): a candidate is its gear's traction part (the
+ * step's) and its ICE level's row, then the bus and the battery; no plan,
+ * no machine. The same bits as planned_v: the row holds what the plan and
+ * the generators' slots compute, and the sums are made in the slots'
+ * order. With a bound, the replay's: the terminal power is known before
+ * the battery's answer (hev__replay_beyond). */
+HOT int series_grid_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, hk_shape sh,
+                      const hev__cost_bound *bound, const hev__cand_soa *out) {
+  const hev__grid_row *g = &c->grid;
+  hev__vd factor = hev__splat(c->fuel_factor);
+  hev__vd s = hev__splat(bound ? bound->s_per_lhv : 0.0), cost = hev__splat(bound ? bound->cost : 0.0);
+  hev__vd cost_abs = hev__abs(cost);
+  hev__vm any = hev__false();
+  for (int32_t l = 0; l < c->n_levels; l += LANES) {
+    double fuel[LANES], p_ice[LANES], sum_el[LANES];
+    int32_t feasible[LANES], preferred[LANES];
+    for (int k = 0; k < LANES; k++) {
+      int32_t t = c->first_traction + (l + k) % c->n_tractions, kk = (l + k) / c->n_tractions;
+      const hev__cand *tc = &hs->trac_cand[t];
+      fuel[k] = g->fuel[kk];
+      p_ice[k] = g->p_ice[kk];
+      sum_el[k] = tc->sum_el_W;
+      for (int32_t i = 0; i < sh.n_gen; i++) sum_el[k] = sum_el[k] + g->gen_el[i][kk];
+      feasible[k] = tc->feasible && (g->mech[kk] & 1);
+      preferred[k] = (g->mech[kk] & 2) != 0;
+      out->gear[l + k] = tc->gear;
+    }
+    hk_cand_v r;
+    cand_init_v(&r, c);
+    r.ice_on = 1;
+    r.feasible = hev__mask(feasible);
+    r.preferred = hev__mask(preferred);
+    r.fuel_map_g_per_s = hev__load(fuel);
+    r.fuel_g_per_s = factor * r.fuel_map_g_per_s; /* ice_put's, without a fuel cut */
+    r.ice_power_W = hev__load(p_ice);
+    r.sum_el_W = hev__load(sum_el);
+    bus_v(pt, hs, &r);
+    hev__vm mech_f = r.feasible, mech_p = r.preferred;
+    if (bound) {
+      hev__vd b_p = s * r.battery_power_W, tol = 1e-12 * (hev__abs(r.fuel_g_per_s) + hev__abs(b_p) + cost_abs);
+      r.feasible = hev__andnot(r.feasible, hev__gt((r.fuel_g_per_s + b_p) - cost, tol));
+    }
+    if (hev__any(r.feasible)) {
+      battery_v(pt, hs, &r);
+      /* the lanes past the column's end are never read: not counted */
+      any = hev__or(any, hev__and(r.feasible, hev__lt(hev__iota(l), hev__splat((double)c->n_levels))));
+    }
+    put_v(&r, mech_f, mech_p, l, out);
+  }
+  return hev__any(any);
+}
+
 /* A planned column (n >= 2 candidates) stage by stage: the plans, each
  * machine, the battery. Each loop is short and its iterations independent,
  * so that the divisions, square roots and look-ups of one block overlap
@@ -111,6 +163,7 @@ size_t LANE_ENTRY(hev__hybrid_lane_bytes)(const hev__powertrain *pt) {
  * candidate. */
 HOT int planned_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, hk_shape sh,
                   const hev__cost_bound *bound, const hev__cand_soa *out) {
+  if (sh.kind == HEV__COL_SERIES && c->grid.mech) return series_grid_v(pt, hs, c, sh, bound, out);
   lane_block *w = (lane_block *)(((uintptr_t)out->lanes + 63) & ~(uintptr_t)63);
   int32_t nb = (c->n_levels + LANES - 1) / LANES, slots = n_slots_v(sh);
   for (int32_t b = 0; b < nb; b++) plan_v(pt, hs, c, sh, b * LANES, &w[b].plan, &w[b].r, out->gear + b * LANES);

@@ -177,7 +177,7 @@ static hev__column *column(hev__column *cols, int32_t *n, int32_t kind, int32_t 
   c->slip_factor = 1.0;
   c->inv_w_ice = c->pla_k = c->ring_k = 0.0;
   c->grid_speed = -1;
-  c->fuel_grid = NULL;
+  memset(&c->grid, 0, sizeof c->grid);
   c->ice_on = kind != HEV__COL_STOP && kind != HEV__COL_ELECTRIC;
   return c;
 }
@@ -270,44 +270,109 @@ static int32_t traction_parts(const hev__powertrain *pt, hev__hybrid_step *hs, i
 /* ------------------------------------------------------ the ICE's grid */
 
 /* The series and split columns' ICE speeds are the grid's (grid_speed),
- * their levels the same at every step, and so is the map's fuel at each:
- * a table per vehicle (hev__powertrain.grid_fuel). A row holds the
- * column's levels and the lanes past its end (at most 3, and a series
- * column's level k is candidate k * n_tractions + gear). */
+ * their levels the same at every step, and so is what a candidate owes to
+ * its ICE level alone: the map's fuel (both), the ICE's power and the
+ * generators' eq. 1 and limits (series). Tables per vehicle
+ * (hev__powertrain.grid), a row per ICE speed. A row holds the column's
+ * levels and the lanes past its end (at most 3; a series column's level k
+ * is candidate k * n_tractions + gear). Series: the arrays fuel, p_ice,
+ * gen_el[0], gen_el[1], then mech (int32); split: fuel. */
 static int32_t grid_stride(const hev__powertrain *pt) { return (pt->n_ice_power + 3 + 3) / 4 * 4; }
 
 static int grid_has(const hev__powertrain *pt, int32_t split) {
   return pt->hybrid && hev__layout_has_mode(&pt->layout, split ? HEV__PM_SPLIT : HEV__PM_SERIES);
 }
 
-size_t hev__hybrid_grid_size(const hev__powertrain *pt) {
-  size_t row = (size_t)pt->n_ice_speed * (size_t)grid_stride(pt);
-  return row * (size_t)(grid_has(pt, 0) + grid_has(pt, 1));
+/* doubles of one mode's tables (mech's int32 two to a double) */
+static size_t grid_doubles(const hev__powertrain *pt, int32_t split) {
+  size_t n = (size_t)pt->n_ice_speed * (size_t)grid_stride(pt); /* even: the stride is */
+  return grid_has(pt, split) ? (split ? n : 4 * n + n / 2) : 0;
 }
 
-/* Each entry is what the candidate's plan looked up: ice_fuel_1 on the
- * column's map row at the torque series_plan and split_plan compute for
- * the level (the lanes give the same bits, test_candidates). */
+size_t hev__hybrid_grid_size(const hev__powertrain *pt) { return grid_doubles(pt, 0) + grid_doubles(pt, 1); }
+
+/* The tables' rows at ICE speed i (pt->grid[split] set). */
+typedef struct grid_arrays {
+  double *fuel, *p_ice, *gen_el[2];
+  int32_t *mech;
+} grid_arrays;
+
+static grid_arrays grid_arrays_at(const hev__powertrain *pt, int32_t split, int32_t i) {
+  size_t n = (size_t)pt->n_ice_speed * (size_t)pt->grid_stride, at = (size_t)i * (size_t)pt->grid_stride;
+  double *t = pt->grid[split];
+  grid_arrays g = {t + at, NULL, {NULL, NULL}, NULL};
+  if (!split) {
+    g.p_ice = t + n + at;
+    g.gen_el[0] = t + 2 * n + at;
+    g.gen_el[1] = t + 3 * n + at;
+    g.mech = (int32_t *)(void *)(t + 4 * n) + at;
+  }
+  return g;
+}
+
+static hev__grid_row grid_row(const hev__powertrain *pt, int32_t split, int32_t i) {
+  hev__grid_row r;
+  memset(&r, 0, sizeof r);
+  if (!pt->grid[split] || i < 0) return r;
+  grid_arrays g = grid_arrays_at(pt, split, i);
+  r.fuel = g.fuel;
+  r.p_ice = g.p_ice;
+  r.gen_el[0] = g.gen_el[0];
+  r.gen_el[1] = g.gen_el[1];
+  r.mech = g.mech;
+  return r;
+}
+
+/* Each entry is what the search computed at that level (the plan, and a
+ * series column's generators: series_plan_1, split_plan_1's ice_put, slot_1
+ * at the column's speed, with the machine nodes of gen_nodes); the lanes
+ * give the same bits (test_candidates compares the search with the full
+ * evaluation, which computes them afresh). A generator's electric power
+ * is taken as the sum it makes from -0, which is x for every x. */
 void hev__hybrid_grid_fill(hev__powertrain *pt, double *mem) {
   double n_power_1 = (double)(pt->n_ice_power - 1);
   pt->grid_stride = grid_stride(pt);
   for (int32_t split = 0; split < 2; split++) {
-    pt->grid_fuel[split] = NULL;
-    if (!grid_has(pt, split)) continue;
-    pt->grid_fuel[split] = mem;
-    for (int32_t i = 0; i < pt->n_ice_speed; i++) {
+    pt->grid[split] = grid_has(pt, split) ? mem : NULL;
+    mem += grid_doubles(pt, split);
+    for (int32_t i = 0; pt->grid[split] && i < pt->n_ice_speed; i++) {
+      grid_arrays g = grid_arrays_at(pt, split, i);
       hev__column c;
+      memset(&c, 0, sizeof c);
       ice_at(pt, grid_speed(pt, i), &c);
+      hev__em_node nodes[2];
+      hev__hybrid_step hs; /* the generators' nodes, as a step's */
+      memset(&hs, 0, sizeof hs);
+      for (int32_t p = 0; p < HEV_EM_COUNT; p++) hs.node_first[p] = -1;
+      hs.nodes = nodes;
+      hs.cap_nodes = 2;
+      if (!split) gen_nodes(pt, &hs, pt->avail[HEV__PM_SERIES].j_ch, c.w_ice, &c);
+      hk_shape sh = hev__shape_of(&c, HEV__COL_SERIES);
       for (int32_t k = 0; k < pt->grid_stride; k++) {
-        double T = split ? c.t_max * ((double)k / n_power_1) : c.t_max * c.w_ice * ((double)k / n_power_1) * c.inv_w_ice;
-        *mem++ = ice_fuel_1(&pt->ice, &c.row, T);
+        hk_cand_1 r;
+        cand_init_1(&r, &c);
+        if (split) {
+          double T = c.t_max * ((double)k / n_power_1);
+          ice_put_1(pt, &c, c.w_ice, T, T * c.w_ice, 0, NULL, &r, NULL);
+          g.fuel[k] = r.fuel_map_g_per_s;
+          continue;
+        }
+        hk_plan_1 pl;
+        series_plan_1(pt, &c, sh, c.t_max * c.w_ice * ((double)k / n_power_1), NULL, &pl, &r, NULL);
+        double el[2] = {0.0, 0.0};
+        for (int32_t s = 0; s < n_slots_1(sh); s++) {
+          r.sum_el_W = -0.0;
+          slot_1(pt, &c, sh, s, &pl, &r, NULL);
+          el[s] = r.sum_el_W;
+        }
+        g.fuel[k] = r.fuel_map_g_per_s;
+        g.p_ice[k] = r.ice_power_W;
+        g.gen_el[0][k] = el[0];
+        g.gen_el[1][k] = el[1];
+        g.mech[k] = (r.feasible != 0) | (r.preferred != 0) << 1;
       }
     }
   }
-}
-
-static const double *grid_row(const hev__powertrain *pt, int32_t split, int32_t i) {
-  return pt->grid_fuel[split] && i >= 0 ? pt->grid_fuel[split] + (size_t)i * (size_t)pt->grid_stride : NULL;
 }
 
 /* Column c of the step's outline in full: what depends on its speeds (the
@@ -341,7 +406,7 @@ static void deepen(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column 
     if (!hs->traction_ready) traction_parts(pt, hs, c->mode, c->first_traction, 0);
     ice_at(pt, c->w_ice, c);
     gen_nodes(pt, hs, a->j_ch, c->w_ice, c);
-    c->fuel_grid = grid_row(pt, 0, c->grid_speed);
+    c->grid = grid_row(pt, 0, c->grid_speed);
     break;
   case HEV__COL_SPLIT:
     ice_at(pt, c->w_ice, c);
@@ -351,7 +416,7 @@ static void deepen(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column 
                    pt->planetary.sun_reduction * hev__pla_sun_speed(&pt->planetary, c->w_ice, hs->w_fd), &c->pla_row);
     c->pla_k = hev__pla_machine_torque(&pt->planetary, 1.0); /* eq. 5 is linear in the ICE torque */
     c->ring_k = hev__pla_output_torque(&pt->planetary, 1.0) * hs->w_fd;
-    c->fuel_grid = grid_row(pt, 1, c->grid_speed);
+    c->grid = grid_row(pt, 1, c->grid_speed);
     break;
   default: break; /* at rest with the ICE stopped: nothing turns */
   }
@@ -498,7 +563,7 @@ HOT void eval_1(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
     r->sum_el_W = t->sum_el_W;
     /* the search takes the map's fuel from the grid's table, the full
      * evaluation (op) looks it up: test_candidates compares the two */
-    series_plan_1(pt, c, sh, c->t_max * c->w_ice * ((double)k / n_power_1), c->fuel_grid && !op ? c->fuel_grid + k : NULL,
+    series_plan_1(pt, c, sh, c->t_max * c->w_ice * ((double)k / n_power_1), c->grid.fuel && !op ? c->grid.fuel + k : NULL,
                   &pl, r, op);
   } else {
     if (op) op_init(op, c->mode);
@@ -521,7 +586,7 @@ HOT void eval_1(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
     }
     case HEV__COL_SPLIT:
       split_plan_1(pt, hs, c, sh, c->t_max * ((double)level / n_power_1),
-                   c->fuel_grid && !op ? c->fuel_grid + level : NULL, &pl, r, op);
+                   c->grid.fuel && !op ? c->grid.fuel + level : NULL, &pl, r, op);
       break;
     default: r->feasible = 0; break;
     }

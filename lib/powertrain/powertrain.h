@@ -55,14 +55,14 @@ typedef struct hev__powertrain {
   int32_t n_ice_power;       /* ICE power levels per speed (0 .. full load), candidate grid */
   int32_t n_ice_speed;       /* ICE speeds for series and split modes (idle .. rated) */
   int32_t lanes;             /* candidates the search costs at a time: 1, or 4 (hev__hybrid_lanes_available) */
-  /* The ICE map's fuel rate at the series and split columns' candidates:
-   * their ICE speeds (idle .. rated) and torques are the same at every
-   * step, so the map is looked up once per vehicle (hev__hybrid_grid_fill)
-   * instead of once per candidate and step. Row i (ICE speed i) at
-   * i * grid_stride, level k of the ICE power (series) or torque (split) at
-   * k; [0] series, [1] split; NULL where the vehicle has no such mode. */
-  const double *grid_fuel[2];
-  int32_t grid_stride;
+  /* The series and split columns' ICE speeds (idle .. rated) and levels
+   * are the same at every step, and so is what their candidates owe to the
+   * ICE (and a series column's to its generators) alone: tables per
+   * vehicle (hev__hybrid_grid_fill), read through a column's
+   * hev__grid_row. [0] series, [1] split; NULL where the vehicle has no
+   * such mode. */
+  double *grid[2];
+  int32_t grid_stride; /* entries per ICE speed */
 } hev__powertrain;
 
 /* One candidate operating point: everything needed to carry the step out
@@ -194,6 +194,16 @@ enum hev__column_kind {
   HEV__COL_SPLIT = 6     /* one ICE speed: levels = ICE torque 0 .. full load */
 };
 
+/* A series or split column's row of the grid's tables (hev__powertrain.grid):
+ * at level k (ICE power for series, torque for split) what the plan and a
+ * series column's generators give, the bits the search computes. */
+typedef struct hev__grid_row {
+  const double *fuel;      /* the map's fuel rate; NULL: no table, computed */
+  const double *p_ice;     /* series: the ICE's power */
+  const double *gen_el[2]; /* series: each generator's electric power (eq. 1), slot by slot */
+  const int32_t *mech;     /* series: bit 0 feasible as far as the ICE and generators decide, bit 1 within the torque reserve */
+} hev__grid_row;
+
 typedef struct hev__column {
   int32_t kind, mode;     /* enum hev__column_kind, enum hev__pmode */
   int32_t gear;           /* 1-based, 0 = none */
@@ -213,7 +223,7 @@ typedef struct hev__column {
   double p_gen_max;       /* idle: what the generators can absorb */
   hev__ice_row row;       /* the ICE map row at w_ice */
   int32_t grid_speed;     /* series, split: the ICE speed's index in the grid (0 .. n_ice_speed - 1) */
-  const double *fuel_grid; /* series, split: the map's fuel at each ICE level, hev__powertrain.grid_fuel's row (NULL: look it up) */
+  hev__grid_row grid;     /* series, split: its row of the grid's tables */
   double fuel_factor;     /* on the map's fuel: the cold-start factor of the step (1 when warm) */
   /* machines: input side (P2 at the gearbox input, P1/P0 on the crank),
    * output side (P3 at the final-drive input, then P4 at the wheels) */
@@ -312,8 +322,8 @@ static inline int hev__replay_beyond(const hev__cost_bound *bound, double fuel, 
   double b_p = bound->s_per_lhv * p, tol = 1e-12 * (fabs(fuel) + fabs(b_p) + fabs(bound->cost));
   return (fuel + b_p) - bound->cost > tol; /* NaN: no */
 }
-/* Doubles the grid's fuel table of pt needs (0: no series or split mode),
- * and the table filled into mem, pointed to by pt->grid_fuel. */
+/* Doubles the grid's tables of pt need (0: no series or split mode), and
+ * the tables filled into mem, pointed to by pt->grid. */
 size_t hev__hybrid_grid_size(const hev__powertrain *pt);
 void hev__hybrid_grid_fill(hev__powertrain *pt, double *mem);
 /* Lay out the columns of demand d with the battery at soc over dt_s (room

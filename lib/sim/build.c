@@ -166,7 +166,7 @@ void hev__vehicle_release(struct hev_vehicle *v) {
   v->cand.lanes = NULL;
   hev__free(&v->alloc, v->grid_mem);
   v->grid_mem = NULL;
-  v->pt.grid_fuel[0] = v->pt.grid_fuel[1] = NULL;
+  v->pt.grid[0] = v->pt.grid[1] = NULL;
   hev__cycle_free(v->procedure_cycle);
   v->procedure_cycle = NULL;
   hev__cvode_free(v->cvode);
