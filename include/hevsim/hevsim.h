@@ -632,9 +632,9 @@ typedef struct hev_state {
   double battery_voltage_V; /**< traction battery terminal voltage (0 if there is none) */
   double battery_current_A; /**< > 0 discharging */
   double battery_power_W;   /**< terminal power, > 0 discharging */
-  double em_speed_rpm[HEV_EM_COUNT];  /**< by enum hev_em_position; 0 if absent */
-  double em_torque_Nm[HEV_EM_COUNT];  /**< shaft torque by enum hev_em_position; 0 if absent */
-  double em_power_mech_W[HEV_EM_COUNT]; /**< shaft power, > 0 motoring; 0 if absent */
+  double em_speed_rpm[HEV_EM_COUNT];  /**< machine-side speed (before the reduction) by enum hev_em_position; 0 if absent */
+  double em_torque_Nm[HEV_EM_COUNT];  /**< machine-side torque (before the reduction and coupling) by enum hev_em_position; 0 if absent */
+  double em_power_mech_W[HEV_EM_COUNT]; /**< machine-side mechanical power, speed x torque, > 0 motoring (the coupling loss is not in it); 0 if absent */
   double em_power_el_W[HEV_EM_COUNT]; /**< eq. 1, > 0 drawn from the bus */
   /* since 0.3.0 */
   double ice_temperature_C; /**< lumped ICE temperature (docs/model/control.md; every vehicle since 0.4.0) */

@@ -457,6 +457,59 @@ static void tiny_distance_and_trace_stride(void **state) {
   hev_context_destroy(ctx);
 }
 
+static int keep_last(void *user, const hev_state *s) {
+  *(hev_state *)user = *s;
+  return 0;
+}
+
+/* conventional-hatchback at a steady 72 km/h up a 3 % slope, ICE hot (k = 1,
+ * docs/model/control.md section 5), every figure from outside the library:
+ * road load eqs. A1-A5, the driveline chain of docs/model/driveline.md, and the
+ * fuel rate of the default SI map rebuilt independently from its four source
+ * files by docs/model/ice.md sections 1-5 (c = 0.97307). */
+static void default_map_point_by_hand(void **state) {
+  (void)state;
+  hev_context *ctx;
+  hev_cycle *c;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  double t[101], sp[101], sl[101];
+  for (int i = 0; i <= 100; i++) {
+    t[i] = i;
+    sp[i] = 20.0;
+    sl[i] = 3.0;
+  }
+  assert_int_equal(hev_cycle_from_arrays(ctx, 101, t, sp, sl, &c), HEV_OK);
+  hev_vehicle *v = make(ctx, "conventional-hatchback", NULL, 0);
+  hev_run_options o = HEV_RUN_OPTIONS_INIT;
+  o.ice_start = HEV_ICE_START_HOT;
+  hev_summary sum;
+  memset(&sum, 0, sizeof sum);
+  sum.struct_size = sizeof sum;
+  hev_state last;
+  memset(&last, 0, sizeof last);
+  if (hev_run(v, c, &o, &sum, keep_last, &last)) fail_msg("%s", hev_vehicle_error(v));
+  /* A2: 96.13 + 0.57187 * 72 + 0.030657 * 72^2 = 296.230528 N; A4: 1304 * 9.80665
+   * * 0.03 / sqrt(1.0009) = 383.463628 N; A5: x 20 m/s */
+  assert_double_near(last.wheel_force_N, 679.6941561755516, 1e-9);
+  assert_double_near(last.wheel_power_W, 13593.883123511032, 1e-7);
+  /* 6th gear: 20 / 0.3016 * 3.611 * 0.690 rad/s = 1577.7806 rpm */
+  assert_int_equal(last.gear, 6);
+  assert_double_near(last.ice_speed_rpm, 1577.7806286140672, 1e-9);
+  /* P_ICE = P_w / (0.98 * 0.96) + 300 / 0.67 = 14 897.04 W, T = 90.1623 N m */
+  assert_double_near(last.ice_power_W, 14897.0417249727, 1e-7);
+  assert_double_near(last.ice_torque_Nm, 90.16226153283178, 1e-9);
+  /* the rebuilt map: 1.1450567 g/s there, brake efficiency 0.31377 */
+  assert_double_near(last.fuel_rate_g_per_s, 1.1450566522365948, 1e-9);
+  /* g CO2 per g fuel 1 / (10 * 0.1206 * 0.273) = 3.037316 (docs/model/fuel.md) */
+  assert_double_near(sum.co2_g / sum.fuel_g, 1.0 / (10.0 * 0.1206 * 0.273), 1e-12);
+  assert_double_near(sum.fuel_g, 100.0 * 1.1450566522365948, 1e-7);
+  assert_double_near(sum.ice_energy_kWh, 100.0 * 14897.0417249727 / 3.6e6, 1e-9);
+  assert_double_near(sum.ice_mean_power_kW, 14.8970417249727, 1e-9);
+  hev_vehicle_destroy(v);
+  hev_cycle_destroy(c);
+  hev_context_destroy(ctx);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(cycle_energy_matches_gtr15_annex7),
@@ -469,6 +522,7 @@ int main(void) {
     cmocka_unit_test(fuel_by_hand_with_a_linear_map),
     cmocka_unit_test(over_speed_is_a_deficit),
     cmocka_unit_test(tiny_distance_and_trace_stride),
+    cmocka_unit_test(default_map_point_by_hand),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
