@@ -71,7 +71,12 @@ HOT void plan_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
     parallel_plan_v(pt, hs, c, sh, hev__load(p_ice), hev__mask(cut), hev__load(absorb), pl, r);
     break;
   }
-  default: split_plan_v(pt, hs, c, sh, c->t_max * (level / n_power_1), c->grid.fuel ? c->grid.fuel + l : NULL, pl, r); break;
+  default: {
+    /* the grid's torque: the same product, looked up */
+    hev__vd T = c->grid.t_ice ? hev__load(c->grid.t_ice + l) : c->t_max * (level / n_power_1);
+    split_plan_v(pt, hs, c, sh, T, c->grid.fuel ? c->grid.fuel + l : NULL, pl, r);
+    break;
+  }
   }
 }
 
@@ -154,6 +159,46 @@ HOT int series_grid_v(const hev__powertrain *pt, const hev__hybrid_step *hs, con
   return hev__any(any);
 }
 
+/* The bound before a power split's plan, from the grid's tables. A
+ * feasible candidate's output machines give what the ring leaves of the
+ * final drive's demand, need = p_fd_in - ring_k T (within the 1e-6 W of
+ * output_side's checks, divided by the final drive's efficiency: that
+ * much less at most), so with lossless machines (hev__cost_bound) its
+ * terminal power is at least fixed + w_pla pla_k T + need = base - a T, a =
+ * ring_k - w_pla pla_k (the ICE's speed, by eqs. 5-6), and its cost at least
+ * fuel + s (base - a T). A block none of whose candidates can cost less
+ * than the bound needs no plan: the bound would leave them all out after
+ * it, or they are infeasible. */
+typedef struct split_floor {
+  hev__vd s, cost, base, a, k_pla, ring_k, mag0, factor, slack;
+} split_floor;
+
+HOT int split_floor_at(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                       const hev__cost_bound *bound, split_floor *f) {
+  double fixed = hs->dcdc_hv_W + pt->eps.hv_aux_W, s = bound->s_per_lhv, k_pla = c->pla_row.w * c->pla_k;
+  if (!(s >= 0.0) || !isfinite(bound->cost) || !c->pla_row.speed_ok) return 0;
+  f->s = hev__splat(s);
+  f->cost = hev__splat(bound->cost);
+  f->base = hev__splat(fixed + hs->p_fd_in_W);
+  f->a = hev__splat(c->ring_k - k_pla);
+  f->k_pla = hev__splat(k_pla);
+  f->ring_k = hev__splat(c->ring_k);
+  f->mag0 = hev__splat(fabs(fixed) + fabs(hs->p_fd_in_W));
+  f->factor = hev__splat(c->fuel_factor);
+  /* output_side's 1e-6 W at the wheels, at the final-drive input, twice over */
+  f->slack = hev__splat(s * 2e-6 / pt->fd.efficiency + 1e-12 * fabs(bound->cost));
+  return 1;
+}
+
+/* 1 if no candidate of the block at l can cost less than the bound. */
+HOT int split_floor_out(const hev__column *c, const split_floor *f, int32_t l) {
+  hev__vd T = hev__load(c->grid.t_ice + l), fuel = f->factor * hev__load(c->grid.fuel + l);
+  hev__vd p = f->base - f->a * T;
+  hev__vd mag = f->mag0 + hev__abs(f->k_pla * T) + hev__abs(f->ring_k * T) + hev__abs(f->a * T);
+  hev__vd tol = 1e-12 * (hev__abs(fuel) + f->s * mag) + f->slack;
+  return hev__mask_bits(hev__gt((fuel + f->s * p) - f->cost, tol)) == 0xF; /* NaN: kept */
+}
+
 /* A planned column (n >= 2 candidates) stage by stage: the plans, each
  * machine, the battery. Each loop is short and its iterations independent,
  * so that the divisions, square roots and look-ups of one block overlap
@@ -166,7 +211,17 @@ HOT int planned_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const h
   if (sh.kind == HEV__COL_SERIES && c->grid.mech) return series_grid_v(pt, hs, c, sh, bound, out);
   lane_block *w = (lane_block *)(((uintptr_t)out->lanes + 63) & ~(uintptr_t)63);
   int32_t nb = (c->n_levels + LANES - 1) / LANES, slots = n_slots_v(sh);
-  for (int32_t b = 0; b < nb; b++) plan_v(pt, hs, c, sh, b * LANES, &w[b].plan, &w[b].r, out->gear + b * LANES);
+  split_floor fl;
+  int floor = sh.kind == HEV__COL_SPLIT && bound && c->grid.t_ice && split_floor_at(pt, hs, c, bound, &fl);
+  for (int32_t b = 0; b < nb; b++) {
+    if (floor && split_floor_out(c, &fl, b * LANES)) { /* no candidate of the block can win: no plan */
+      cand_init_v(&w[b].r, c);
+      w[b].r.feasible = hev__false();
+      for (int k = 0; k < LANES; k++) out->gear[b * LANES + k] = c->gear;
+      continue;
+    }
+    plan_v(pt, hs, c, sh, b * LANES, &w[b].plan, &w[b].r, out->gear + b * LANES);
+  }
   if (bound) { /* hev__cost_bound with lossless machines: out before their maps */
     double fixed = hs->dcdc_hv_W + pt->eps.hv_aux_W;
     hev__vd s = hev__splat(bound->s_per_lhv), cost = hev__splat(bound->cost);

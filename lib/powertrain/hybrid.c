@@ -276,7 +276,7 @@ static int32_t traction_parts(const hev__powertrain *pt, hev__hybrid_step *hs, i
  * (hev__powertrain.grid), a row per ICE speed. A row holds the column's
  * levels and the lanes past its end (at most 3; a series column's level k
  * is candidate k * n_tractions + gear). Series: the arrays fuel, p_ice,
- * gen_el[0], gen_el[1], then mech (int32); split: fuel. */
+ * gen_el[0], gen_el[1], then mech (int32); split: fuel, t_ice. */
 static int32_t grid_stride(const hev__powertrain *pt) { return (pt->n_ice_power + 3 + 3) / 4 * 4; }
 
 static int grid_has(const hev__powertrain *pt, int32_t split) {
@@ -286,22 +286,24 @@ static int grid_has(const hev__powertrain *pt, int32_t split) {
 /* doubles of one mode's tables (mech's int32 two to a double) */
 static size_t grid_doubles(const hev__powertrain *pt, int32_t split) {
   size_t n = (size_t)pt->n_ice_speed * (size_t)grid_stride(pt); /* even: the stride is */
-  return grid_has(pt, split) ? (split ? n : 4 * n + n / 2) : 0;
+  return grid_has(pt, split) ? (split ? 2 * n : 4 * n + n / 2) : 0;
 }
 
 size_t hev__hybrid_grid_size(const hev__powertrain *pt) { return grid_doubles(pt, 0) + grid_doubles(pt, 1); }
 
 /* The tables' rows at ICE speed i (pt->grid[split] set). */
 typedef struct grid_arrays {
-  double *fuel, *p_ice, *gen_el[2];
+  double *fuel, *t_ice, *p_ice, *gen_el[2];
   int32_t *mech;
 } grid_arrays;
 
 static grid_arrays grid_arrays_at(const hev__powertrain *pt, int32_t split, int32_t i) {
   size_t n = (size_t)pt->n_ice_speed * (size_t)pt->grid_stride, at = (size_t)i * (size_t)pt->grid_stride;
   double *t = pt->grid[split];
-  grid_arrays g = {t + at, NULL, {NULL, NULL}, NULL};
-  if (!split) {
+  grid_arrays g = {t + at, NULL, NULL, {NULL, NULL}, NULL};
+  if (split) {
+    g.t_ice = t + n + at;
+  } else {
     g.p_ice = t + n + at;
     g.gen_el[0] = t + 2 * n + at;
     g.gen_el[1] = t + 3 * n + at;
@@ -316,6 +318,7 @@ static hev__grid_row grid_row(const hev__powertrain *pt, int32_t split, int32_t 
   if (!pt->grid[split] || i < 0) return r;
   grid_arrays g = grid_arrays_at(pt, split, i);
   r.fuel = g.fuel;
+  r.t_ice = g.t_ice;
   r.p_ice = g.p_ice;
   r.gen_el[0] = g.gen_el[0];
   r.gen_el[1] = g.gen_el[1];
@@ -355,6 +358,7 @@ void hev__hybrid_grid_fill(hev__powertrain *pt, double *mem) {
           double T = c.t_max * ((double)k / n_power_1);
           ice_put_1(pt, &c, c.w_ice, T, T * c.w_ice, 0, NULL, &r, NULL);
           g.fuel[k] = r.fuel_map_g_per_s;
+          g.t_ice[k] = T;
           continue;
         }
         hk_plan_1 pl;

@@ -199,6 +199,7 @@ enum hev__column_kind {
  * series column's generators give, the bits the search computes. */
 typedef struct hev__grid_row {
   const double *fuel;      /* the map's fuel rate; NULL: no table, computed */
+  const double *t_ice;     /* split: the ICE's torque */
   const double *p_ice;     /* series: the ICE's power */
   const double *gen_el[2]; /* series: each generator's electric power (eq. 1), slot by slot */
   const int32_t *mech;     /* series: bit 0 feasible as far as the ICE and generators decide, bit 1 within the torque reserve */
