@@ -73,8 +73,8 @@ HOT void plan_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
   }
   default: {
     /* the grid's torque: the same product, looked up */
-    hev__vd T = c->grid.t_ice ? hev__load(c->grid.t_ice + l) : c->t_max * (level / n_power_1);
-    split_plan_v(pt, hs, c, sh, T, c->grid.fuel ? c->grid.fuel + l : NULL, pl, r);
+    hev__vd T = c->grid ? hev__load(c->grid->t_ice + l) : c->t_max * (level / n_power_1);
+    split_plan_v(pt, hs, c, sh, T, c->grid ? c->grid->fuel + l : NULL, pl, r);
     break;
   }
   }
@@ -115,7 +115,7 @@ size_t LANE_ENTRY(hev__hybrid_lane_bytes)(const hev__powertrain *pt) {
  * the battery's answer (hev__replay_beyond). */
 HOT int series_grid_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, hk_shape sh,
                       const hev__cost_bound *bound, const hev__cand_soa *out) {
-  const hev__grid_row *g = &c->grid;
+  const hev__grid_row *g = c->grid;
   hev__vd factor = hev__splat(c->fuel_factor);
   hev__vd s = hev__splat(bound ? bound->s_per_lhv : 0.0), cost = hev__splat(bound ? bound->cost : 0.0);
   hev__vd cost_abs = hev__abs(cost);
@@ -192,7 +192,7 @@ HOT int split_floor_at(const hev__powertrain *pt, const hev__hybrid_step *hs, co
 
 /* 1 if no candidate of the block at l can cost less than the bound. */
 HOT int split_floor_out(const hev__column *c, const split_floor *f, int32_t l) {
-  hev__vd T = hev__load(c->grid.t_ice + l), fuel = f->factor * hev__load(c->grid.fuel + l);
+  hev__vd T = hev__load(c->grid->t_ice + l), fuel = f->factor * hev__load(c->grid->fuel + l);
   hev__vd p = f->base - f->a * T;
   hev__vd mag = f->mag0 + hev__abs(f->k_pla * T) + hev__abs(f->ring_k * T) + hev__abs(f->a * T);
   hev__vd tol = 1e-12 * (hev__abs(fuel) + f->s * mag) + f->slack;
@@ -208,11 +208,11 @@ HOT int split_floor_out(const hev__column *c, const split_floor *f, int32_t l) {
  * candidate. */
 HOT int planned_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, hk_shape sh,
                   const hev__cost_bound *bound, const hev__cand_soa *out) {
-  if (sh.kind == HEV__COL_SERIES && c->grid.mech) return series_grid_v(pt, hs, c, sh, bound, out);
+  if (sh.kind == HEV__COL_SERIES && c->grid) return series_grid_v(pt, hs, c, sh, bound, out);
   lane_block *w = (lane_block *)(((uintptr_t)out->lanes + 63) & ~(uintptr_t)63);
   int32_t nb = (c->n_levels + LANES - 1) / LANES, slots = n_slots_v(sh);
   split_floor fl;
-  int floor = sh.kind == HEV__COL_SPLIT && bound && c->grid.t_ice && split_floor_at(pt, hs, c, bound, &fl);
+  int floor = sh.kind == HEV__COL_SPLIT && bound && c->grid && split_floor_at(pt, hs, c, bound, &fl);
   for (int32_t b = 0; b < nb; b++) {
     if (floor && split_floor_out(c, &fl, b * LANES)) { /* no candidate of the block can win: no plan */
       cand_init_v(&w[b].r, c);

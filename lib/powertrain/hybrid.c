@@ -177,7 +177,7 @@ static hev__column *column(hev__column *cols, int32_t *n, int32_t kind, int32_t 
   c->slip_factor = 1.0;
   c->inv_w_ice = c->pla_k = c->ring_k = 0.0;
   c->grid_speed = -1;
-  memset(&c->grid, 0, sizeof c->grid);
+  c->grid = NULL;
   c->ice_on = kind != HEV__COL_STOP && kind != HEV__COL_ELECTRIC;
   return c;
 }
@@ -271,12 +271,14 @@ static int32_t traction_parts(const hev__powertrain *pt, hev__hybrid_step *hs, i
 
 /* The series and split columns' ICE speeds are the grid's (grid_speed),
  * their levels the same at every step, and so is what a candidate owes to
- * its ICE level alone: the map's fuel (both), the ICE's power and the
- * generators' eq. 1 and limits (series). Tables per vehicle
- * (hev__powertrain.grid), a row per ICE speed. A row holds the column's
- * levels and the lanes past its end (at most 3; a series column's level k
- * is candidate k * n_tractions + gear). Series: the arrays fuel, p_ice,
- * gen_el[0], gen_el[1], then mech (int32); split: fuel, t_ice. */
+ * its ICE level alone: the map's fuel (both), the ICE's torque (split),
+ * its power and the generators' eq. 1 and limits (series). A row per ICE
+ * speed (hev__powertrain.grid) holds the ICE's part of the column (ice_at)
+ * and points into tables of the column's levels and the lanes past its end
+ * (at most 3; a series column's level k is candidate k * n_tractions +
+ * gear). Memory: the rows of both modes, then each mode's tables, array
+ * after array (series: fuel, p_ice, gen_el[0], gen_el[1], mech in int32;
+ * split: fuel, t_ice). */
 static int32_t grid_stride(const hev__powertrain *pt) { return (pt->n_ice_power + 3 + 3) / 4 * 4; }
 
 static int grid_has(const hev__powertrain *pt, int32_t split) {
@@ -289,41 +291,23 @@ static size_t grid_doubles(const hev__powertrain *pt, int32_t split) {
   return grid_has(pt, split) ? (split ? 2 * n : 4 * n + n / 2) : 0;
 }
 
-size_t hev__hybrid_grid_size(const hev__powertrain *pt) { return grid_doubles(pt, 0) + grid_doubles(pt, 1); }
-
-/* The tables' rows at ICE speed i (pt->grid[split] set). */
-typedef struct grid_arrays {
-  double *fuel, *t_ice, *p_ice, *gen_el[2];
-  int32_t *mech;
-} grid_arrays;
-
-static grid_arrays grid_arrays_at(const hev__powertrain *pt, int32_t split, int32_t i) {
-  size_t n = (size_t)pt->n_ice_speed * (size_t)pt->grid_stride, at = (size_t)i * (size_t)pt->grid_stride;
-  double *t = pt->grid[split];
-  grid_arrays g = {t + at, NULL, NULL, {NULL, NULL}, NULL};
-  if (split) {
-    g.t_ice = t + n + at;
-  } else {
-    g.p_ice = t + n + at;
-    g.gen_el[0] = t + 2 * n + at;
-    g.gen_el[1] = t + 3 * n + at;
-    g.mech = (int32_t *)(void *)(t + 4 * n) + at;
-  }
-  return g;
+static size_t grid_rows(const hev__powertrain *pt) {
+  return (size_t)pt->n_ice_speed * (size_t)(grid_has(pt, 0) + grid_has(pt, 1));
 }
 
-static hev__grid_row grid_row(const hev__powertrain *pt, int32_t split, int32_t i) {
-  hev__grid_row r;
-  memset(&r, 0, sizeof r);
-  if (!pt->grid[split] || i < 0) return r;
-  grid_arrays g = grid_arrays_at(pt, split, i);
-  r.fuel = g.fuel;
-  r.t_ice = g.t_ice;
-  r.p_ice = g.p_ice;
-  r.gen_el[0] = g.gen_el[0];
-  r.gen_el[1] = g.gen_el[1];
-  r.mech = g.mech;
-  return r;
+size_t hev__hybrid_grid_bytes(const hev__powertrain *pt) {
+  return grid_rows(pt) * sizeof(hev__grid_row) + (grid_doubles(pt, 0) + grid_doubles(pt, 1)) * sizeof(double);
+}
+
+/* The ICE's part of a column at grid speed i: ice_at's fields. */
+static void ice_from_grid(const hev__grid_row *g, hev__column *c) {
+  c->w_ice = g->w_ice;
+  c->inv_w_ice = g->inv_w_ice;
+  c->t_max = g->t_max;
+  c->t_lim = g->t_lim;
+  c->t_pref = g->t_pref;
+  c->p_max = g->p_max;
+  c->row = g->row;
 }
 
 /* Each entry is what the search computed at that level (the plan, and a
@@ -332,17 +316,41 @@ static hev__grid_row grid_row(const hev__powertrain *pt, int32_t split, int32_t 
  * give the same bits (test_candidates compares the search with the full
  * evaluation, which computes them afresh). A generator's electric power
  * is taken as the sum it makes from -0, which is x for every x. */
-void hev__hybrid_grid_fill(hev__powertrain *pt, double *mem) {
+void hev__hybrid_grid_fill(hev__powertrain *pt, void *mem) {
   double n_power_1 = (double)(pt->n_ice_power - 1);
-  pt->grid_stride = grid_stride(pt);
+  int32_t S = pt->grid_stride = grid_stride(pt);
+  hev__grid_row *row = mem;
+  double *t = (double *)(void *)(row + grid_rows(pt));
   for (int32_t split = 0; split < 2; split++) {
-    pt->grid[split] = grid_has(pt, split) ? mem : NULL;
-    mem += grid_doubles(pt, split);
-    for (int32_t i = 0; pt->grid[split] && i < pt->n_ice_speed; i++) {
-      grid_arrays g = grid_arrays_at(pt, split, i);
+    pt->grid[split] = NULL;
+    if (!grid_has(pt, split)) continue;
+    pt->grid[split] = row;
+    size_t n = (size_t)pt->n_ice_speed * (size_t)S;
+    double *fuel = t, *t_ice = t + n, *p_ice = t + n, *el0 = t + 2 * n, *el1 = t + 3 * n;
+    int32_t *mech = (int32_t *)(void *)(t + 4 * n);
+    t += grid_doubles(pt, split);
+    for (int32_t i = 0; i < pt->n_ice_speed; i++, row++) {
+      size_t at = (size_t)i * (size_t)S;
       hev__column c;
       memset(&c, 0, sizeof c);
       ice_at(pt, grid_speed(pt, i), &c);
+      memset(row, 0, sizeof *row);
+      row->w_ice = c.w_ice;
+      row->inv_w_ice = c.inv_w_ice;
+      row->t_max = c.t_max;
+      row->t_lim = c.t_lim;
+      row->t_pref = c.t_pref;
+      row->p_max = c.p_max;
+      row->row = c.row;
+      row->fuel = fuel + at;
+      if (split) {
+        row->t_ice = t_ice + at;
+      } else {
+        row->p_ice = p_ice + at;
+        row->gen_el[0] = el0 + at;
+        row->gen_el[1] = el1 + at;
+        row->mech = mech + at;
+      }
       hev__em_node nodes[2];
       hev__hybrid_step hs; /* the generators' nodes, as a step's */
       memset(&hs, 0, sizeof hs);
@@ -351,14 +359,14 @@ void hev__hybrid_grid_fill(hev__powertrain *pt, double *mem) {
       hs.cap_nodes = 2;
       if (!split) gen_nodes(pt, &hs, pt->avail[HEV__PM_SERIES].j_ch, c.w_ice, &c);
       hk_shape sh = hev__shape_of(&c, HEV__COL_SERIES);
-      for (int32_t k = 0; k < pt->grid_stride; k++) {
+      for (int32_t k = 0; k < S; k++) {
         hk_cand_1 r;
         cand_init_1(&r, &c);
         if (split) {
           double T = c.t_max * ((double)k / n_power_1);
           ice_put_1(pt, &c, c.w_ice, T, T * c.w_ice, 0, NULL, &r, NULL);
-          g.fuel[k] = r.fuel_map_g_per_s;
-          g.t_ice[k] = T;
+          fuel[at + k] = r.fuel_map_g_per_s;
+          t_ice[at + k] = T;
           continue;
         }
         hk_plan_1 pl;
@@ -369,14 +377,19 @@ void hev__hybrid_grid_fill(hev__powertrain *pt, double *mem) {
           slot_1(pt, &c, sh, s, &pl, &r, NULL);
           el[s] = r.sum_el_W;
         }
-        g.fuel[k] = r.fuel_map_g_per_s;
-        g.p_ice[k] = r.ice_power_W;
-        g.gen_el[0][k] = el[0];
-        g.gen_el[1][k] = el[1];
-        g.mech[k] = (r.feasible != 0) | (r.preferred != 0) << 1;
+        fuel[at + k] = r.fuel_map_g_per_s;
+        p_ice[at + k] = r.ice_power_W;
+        el0[at + k] = el[0];
+        el1[at + k] = el[1];
+        mech[at + k] = (r.feasible != 0) | (r.preferred != 0) << 1;
       }
     }
   }
+}
+
+/* The grid's row of a series or split column (NULL: none, look it up). */
+static const hev__grid_row *grid_row(const hev__powertrain *pt, int32_t split, int32_t i) {
+  return pt->grid[split] && i >= 0 ? &pt->grid[split][i] : NULL;
 }
 
 /* Column c of the step's outline in full: what depends on its speeds (the
@@ -408,19 +421,25 @@ static void deepen(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column 
     break;
   case HEV__COL_SERIES:
     if (!hs->traction_ready) traction_parts(pt, hs, c->mode, c->first_traction, 0);
-    ice_at(pt, c->w_ice, c);
-    gen_nodes(pt, hs, a->j_ch, c->w_ice, c);
     c->grid = grid_row(pt, 0, c->grid_speed);
+    if (c->grid)
+      ice_from_grid(c->grid, c);
+    else
+      ice_at(pt, c->w_ice, c);
+    gen_nodes(pt, hs, a->j_ch, c->w_ice, c);
     break;
   case HEV__COL_SPLIT:
-    ice_at(pt, c->w_ice, c);
+    c->grid = grid_row(pt, 1, c->grid_speed);
+    if (c->grid)
+      ice_from_grid(c->grid, c);
+    else
+      ice_at(pt, c->w_ice, c);
     par_nodes(pt, hs, a, 0.0, 0.0, c); /* the output machines on the ring and the wheels */
     /* eq. 6: the planetary machine's speed is fixed by the ICE's and the ring's */
     hev__em_row_at(&pt->em[HEV_EM_P2_PLA],
                    pt->planetary.sun_reduction * hev__pla_sun_speed(&pt->planetary, c->w_ice, hs->w_fd), &c->pla_row);
     c->pla_k = hev__pla_machine_torque(&pt->planetary, 1.0); /* eq. 5 is linear in the ICE torque */
     c->ring_k = hev__pla_output_torque(&pt->planetary, 1.0) * hs->w_fd;
-    c->grid = grid_row(pt, 1, c->grid_speed);
     break;
   default: break; /* at rest with the ICE stopped: nothing turns */
   }
@@ -567,7 +586,7 @@ HOT void eval_1(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
     r->sum_el_W = t->sum_el_W;
     /* the search takes the map's fuel from the grid's table, the full
      * evaluation (op) looks it up: test_candidates compares the two */
-    series_plan_1(pt, c, sh, c->t_max * c->w_ice * ((double)k / n_power_1), c->grid.fuel && !op ? c->grid.fuel + k : NULL,
+    series_plan_1(pt, c, sh, c->t_max * c->w_ice * ((double)k / n_power_1), c->grid && !op ? c->grid->fuel + k : NULL,
                   &pl, r, op);
   } else {
     if (op) op_init(op, c->mode);
@@ -590,7 +609,7 @@ HOT void eval_1(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
     }
     case HEV__COL_SPLIT:
       split_plan_1(pt, hs, c, sh, c->t_max * ((double)level / n_power_1),
-                   c->grid.fuel && !op ? c->grid.fuel + level : NULL, &pl, r, op);
+                   c->grid && !op ? c->grid->fuel + level : NULL, &pl, r, op);
       break;
     default: r->feasible = 0; break;
     }

@@ -57,12 +57,11 @@ typedef struct hev__powertrain {
   int32_t lanes;             /* candidates the search costs at a time: 1, or 4 (hev__hybrid_lanes_available) */
   /* The series and split columns' ICE speeds (idle .. rated) and levels
    * are the same at every step, and so is what their candidates owe to the
-   * ICE (and a series column's to its generators) alone: tables per
-   * vehicle (hev__hybrid_grid_fill), read through a column's
-   * hev__grid_row. [0] series, [1] split; NULL where the vehicle has no
-   * such mode. */
-  double *grid[2];
-  int32_t grid_stride; /* entries per ICE speed */
+   * ICE (and a series column's to its generators) alone: a row per ICE
+   * speed, per vehicle (hev__hybrid_grid_fill). [0] series, [1] split;
+   * NULL where the vehicle has no such mode. */
+  const struct hev__grid_row *grid[2];
+  int32_t grid_stride; /* entries of a row's tables */
 } hev__powertrain;
 
 /* One candidate operating point: everything needed to carry the step out
@@ -194,11 +193,14 @@ enum hev__column_kind {
   HEV__COL_SPLIT = 6     /* one ICE speed: levels = ICE torque 0 .. full load */
 };
 
-/* A series or split column's row of the grid's tables (hev__powertrain.grid):
- * at level k (ICE power for series, torque for split) what the plan and a
- * series column's generators give, the bits the search computes. */
+/* A series or split column's row of the grid (hev__powertrain.grid): the
+ * ICE's part of the column at that speed and, at level k (ICE power for
+ * series, torque for split), what the plan and a series column's
+ * generators give, the bits the search computes. */
 typedef struct hev__grid_row {
-  const double *fuel;      /* the map's fuel rate; NULL: no table, computed */
+  double w_ice, inv_w_ice, t_max, t_lim, t_pref, p_max; /* as hev__column's */
+  hev__ice_row row;
+  const double *fuel;      /* the map's fuel rate */
   const double *t_ice;     /* split: the ICE's torque */
   const double *p_ice;     /* series: the ICE's power */
   const double *gen_el[2]; /* series: each generator's electric power (eq. 1), slot by slot */
@@ -224,7 +226,7 @@ typedef struct hev__column {
   double p_gen_max;       /* idle: what the generators can absorb */
   hev__ice_row row;       /* the ICE map row at w_ice */
   int32_t grid_speed;     /* series, split: the ICE speed's index in the grid (0 .. n_ice_speed - 1) */
-  hev__grid_row grid;     /* series, split: its row of the grid's tables */
+  const hev__grid_row *grid; /* series, split: its row of the grid (NULL: none, computed) */
   double fuel_factor;     /* on the map's fuel: the cold-start factor of the step (1 when warm) */
   /* machines: input side (P2 at the gearbox input, P1/P0 on the crank),
    * output side (P3 at the final-drive input, then P4 at the wheels) */
@@ -323,10 +325,11 @@ static inline int hev__replay_beyond(const hev__cost_bound *bound, double fuel, 
   double b_p = bound->s_per_lhv * p, tol = 1e-12 * (fabs(fuel) + fabs(b_p) + fabs(bound->cost));
   return (fuel + b_p) - bound->cost > tol; /* NaN: no */
 }
-/* Doubles the grid's tables of pt need (0: no series or split mode), and
- * the tables filled into mem, pointed to by pt->grid. */
-size_t hev__hybrid_grid_size(const hev__powertrain *pt);
-void hev__hybrid_grid_fill(hev__powertrain *pt, double *mem);
+/* Bytes the grid's rows and tables of pt need (0: no series or split
+ * mode), and the grid made in mem (aligned for doubles), pointed to by
+ * pt->grid. */
+size_t hev__hybrid_grid_bytes(const hev__powertrain *pt);
+void hev__hybrid_grid_fill(hev__powertrain *pt, void *mem);
 /* Lay out the columns of demand d with the battery at soc over dt_s (room
  * for hev__hybrid_max_columns(pt)); returns how many. ice_fuel_factor (>= 1,
  * 1 when warm) multiplies the ICE map's fuel rate in every candidate: the

@@ -243,8 +243,8 @@ static int build_hybrid(struct hev_vehicle *v, const struct hev_spec *s, hev__ve
   pt->lanes = hev__hybrid_lanes_available();
   size_t lane_bytes = hev__hybrid_lane_bytes(pt);
   v->cand.lanes = lane_bytes ? hev__calloc(&v->alloc, 1, lane_bytes) : NULL;
-  size_t grid = hev__hybrid_grid_size(pt);
-  v->grid_mem = grid ? hev__calloc(&v->alloc, grid, sizeof(double)) : NULL;
+  size_t grid = hev__hybrid_grid_bytes(pt);
+  v->grid_mem = grid ? hev__calloc(&v->alloc, 1, grid) : NULL;
   if (!v->cols || !v->hstep || !v->hstep->nodes || !v->cand_mem || (lane_bytes && !v->cand.lanes) ||
       (grid && !v->grid_mem))
     return hev__fail(err, HEV_ERR_NOMEM, "out of memory for the candidate workspace (%d columns)", (int)n_cols);

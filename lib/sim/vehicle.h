@@ -49,7 +49,7 @@ struct hev_vehicle {
   hev__hybrid_step *hstep; /* what the columns of a step share */
   hev__cand_soa cand;      /* one column's candidates, hev__hybrid_max_levels entries each */
   void *cand_mem;          /* the one allocation behind cand */
-  double *grid_mem;        /* the ICE grid's fuel table behind pt.grid_fuel (hev__hybrid_grid_fill) */
+  void *grid_mem;          /* the ICE grid behind pt.grid (hev__hybrid_grid_fill) */
   hev__op hop;             /* the chosen candidate of the last hybrid step */
   hev__choice last_choice; /* its column and level in a full layout (col -1: none), a bound's first guess */
   hev__op hop_try;         /* a deficit step's trial */
