@@ -299,15 +299,15 @@ size_t hev__hybrid_grid_bytes(const hev__powertrain *pt) {
   return grid_rows(pt) * sizeof(hev__grid_row) + (grid_doubles(pt, 0) + grid_doubles(pt, 1)) * sizeof(double);
 }
 
-/* The ICE's part of a column at grid speed i: ice_at's fields. */
+/* The ICE's part of a column from its grid row: ice_at's fields. */
 static void ice_from_grid(const hev__grid_row *g, hev__column *c) {
-  c->w_ice = g->w_ice;
-  c->inv_w_ice = g->inv_w_ice;
-  c->t_max = g->t_max;
-  c->t_lim = g->t_lim;
-  c->t_pref = g->t_pref;
-  c->p_max = g->p_max;
-  c->row = g->row;
+  c->w_ice = g->ice.w_ice;
+  c->inv_w_ice = g->ice.inv_w_ice;
+  c->t_max = g->ice.t_max;
+  c->t_lim = g->ice.t_lim;
+  c->t_pref = g->ice.t_pref;
+  c->p_max = g->ice.p_max;
+  c->row = g->ice.row;
 }
 
 /* Each entry is what the search computed at that level (the plan, and a
@@ -335,13 +335,7 @@ void hev__hybrid_grid_fill(hev__powertrain *pt, void *mem) {
       memset(&c, 0, sizeof c);
       ice_at(pt, grid_speed(pt, i), &c);
       memset(row, 0, sizeof *row);
-      row->w_ice = c.w_ice;
-      row->inv_w_ice = c.inv_w_ice;
-      row->t_max = c.t_max;
-      row->t_lim = c.t_lim;
-      row->t_pref = c.t_pref;
-      row->p_max = c.p_max;
-      row->row = c.row;
+      row->ice = c;
       row->fuel = fuel + at;
       if (split) {
         row->t_ice = t_ice + at;

@@ -193,20 +193,6 @@ enum hev__column_kind {
   HEV__COL_SPLIT = 6     /* one ICE speed: levels = ICE torque 0 .. full load */
 };
 
-/* A series or split column's row of the grid (hev__powertrain.grid): the
- * ICE's part of the column at that speed and, at level k (ICE power for
- * series, torque for split), what the plan and a series column's
- * generators give, the bits the search computes. */
-typedef struct hev__grid_row {
-  double w_ice, inv_w_ice, t_max, t_lim, t_pref, p_max; /* as hev__column's */
-  hev__ice_row row;
-  const double *fuel;      /* the map's fuel rate */
-  const double *t_ice;     /* split: the ICE's torque */
-  const double *p_ice;     /* series: the ICE's power */
-  const double *gen_el[2]; /* series: each generator's electric power (eq. 1), slot by slot */
-  const int32_t *mech;     /* series: bit 0 feasible as far as the ICE and generators decide, bit 1 within the torque reserve */
-} hev__grid_row;
-
 typedef struct hev__column {
   int32_t kind, mode;     /* enum hev__column_kind, enum hev__pmode */
   int32_t gear;           /* 1-based, 0 = none */
@@ -226,7 +212,7 @@ typedef struct hev__column {
   double p_gen_max;       /* idle: what the generators can absorb */
   hev__ice_row row;       /* the ICE map row at w_ice */
   int32_t grid_speed;     /* series, split: the ICE speed's index in the grid (0 .. n_ice_speed - 1) */
-  const hev__grid_row *grid; /* series, split: its row of the grid (NULL: none, computed) */
+  const struct hev__grid_row *grid; /* series, split: its row of the grid (NULL: none, computed) */
   double fuel_factor;     /* on the map's fuel: the cold-start factor of the step (1 when warm) */
   /* machines: input side (P2 at the gearbox input, P1/P0 on the crank),
    * output side (P3 at the final-drive input, then P4 at the wheels) */
@@ -242,6 +228,19 @@ typedef struct hev__column {
   double spin_speed[HEV_EM_COUNT];
   int32_t first_traction, n_tractions; /* series: the step's traction parts, one per gear */
 } hev__column;
+
+/* A series or split column's row of the grid (hev__powertrain.grid): the
+ * ICE's part of the column at that speed and, at level k (ICE power for
+ * series, torque for split), what the plan and a series column's
+ * generators give, the bits the search computes. */
+typedef struct hev__grid_row {
+  hev__column ice; /* the column's ICE fields at that speed: w_ice, inv_w_ice, t_max, t_lim, t_pref, p_max, row */
+  const double *fuel;      /* the map's fuel rate */
+  const double *t_ice;     /* split: the ICE's torque */
+  const double *p_ice;     /* series: the ICE's power */
+  const double *gen_el[2]; /* series: each generator's electric power (eq. 1), slot by slot */
+  const int32_t *mech;     /* series: bit 0 feasible as far as the ICE and generators decide, bit 1 within the torque reserve */
+} hev__grid_row;
 
 /* What the columns of one step share. */
 typedef struct hev__hybrid_step {
