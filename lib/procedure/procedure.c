@@ -167,6 +167,15 @@ static int charge_sustaining(const ctx *c, double initial_soc, const hev_procedu
   res->cs_co2_g_per_km = test.co2_g_per_km;
   res->cs_delta_e_reess_Wh = test.s.delta_e_reess_Wh;
   res->cs_fuel_energy_MJ = test.s.fuel_energy_J * 1e-6;
+  /* The criterion c = |dE_REESS| / E_fuel (GTR 15 Annex 8 App. 2; SAE J1711's
+   * net energy change over fuel energy) has no value for a test that moved
+   * the battery without fuel: it was no charge-sustaining test. */
+  if (!(test.s.fuel_energy_J > 0.0) && test.s.delta_e_reess_Wh != 0.0)
+    return hev__fail(&v->err, HEV_ERR_INCONSISTENT,
+                     "the charge-sustaining test burnt no fuel while the battery changed by %+.1f Wh: the RCB "
+                     "criterion 100 x 0.0036 |dE_REESS| / E_fuel (GTR 15 Annex 8 Appendix 2) has no value; it started "
+                     "at SoC %.3g: start it at the charge-sustaining level (ecms.soc_target %.3g)",
+                     test.s.delta_e_reess_Wh, test.s.soc_start, v->pt.ecms.soc_target);
   res->rcb_criterion_percent = hev__rcb_criterion_percent(test.s.delta_e_reess_Wh, test.s.fuel_energy_J);
   int us = c->procedure >= HEV_PROCEDURE_FTP75;
   res->rcb_threshold_percent = us ? US_CRITERION_PERCENT : hev__rcb_threshold_percent(c->cycle->n_phases);

@@ -499,11 +499,34 @@ static void procedure_refused(void **state) {
   drop(&f);
 }
 
+/* A charge-sustaining test that burnt no fuel but drained the battery (a
+ * range extender from a full battery on the hot-start HWFET): its RCB
+ * criterion |dE_REESS| / E_fuel has no value. It was reported as 0 %, "no
+ * correction", with a headline of 0 g/km; now refused, naming the rule. */
+static void cs_test_without_fuel_refused(void **state) {
+  (void)state;
+  fixture f;
+  assert_int_equal(hev_context_create(NULL, &f.ctx), HEV_OK);
+  assert_int_equal(hev_spec_from_preset(f.ctx, "series-rex-hatchback", &f.spec), HEV_OK);
+  assert_int_equal(hev_spec_set(f.spec, "battery.initial_soc", 0.9), HEV_OK);
+  assert_int_equal(hev_spec_set(f.spec, "ecms.soc_target", 0.25), HEV_OK);
+  assert_int_equal(hev_vehicle_create(f.ctx, f.spec, &f.v), HEV_OK);
+  hev_procedure_options po = HEV_PROCEDURE_OPTIONS_INIT;
+  hev_procedure_result r = {0};
+  r.struct_size = sizeof r;
+  po.procedure = HEV_PROCEDURE_HWFET;
+  assert_int_equal(hev_procedure_run(f.v, &po, &r), HEV_ERR_INCONSISTENT);
+  CONTAINS(hev_vehicle_error(f.v), "hwfet: the charge-sustaining test burnt no fuel while the battery changed by -");
+  CONTAINS(hev_vehicle_error(f.v), "|dE_REESS| / E_fuel (GTR 15 Annex 8 Appendix 2) has no value");
+  assert_double_near(r.co2_g_per_km, 0.0, 0.0); /* nothing returned */
+  drop(&f);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(phases_add_up),  cmocka_unit_test(phases_refused),  cmocka_unit_test(phases_of_a_stopped_run),  cmocka_unit_test(ice_start_options),
       cmocka_unit_test(wltp_headline),  cmocka_unit_test(ftp75_weighting), cmocka_unit_test(jump_interpolated), cmocka_unit_test(phev_weighting),
-      cmocka_unit_test(procedure_refused),   cmocka_unit_test(cold_start_conventional),
+      cmocka_unit_test(procedure_refused),   cmocka_unit_test(cold_start_conventional), cmocka_unit_test(cs_test_without_fuel_refused),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
