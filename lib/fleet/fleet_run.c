@@ -700,7 +700,10 @@ static int run_all(engine *e) {
   hev__fbuf header;
   hev__fbuf_init(&header, &e->a);
   header_text(e, &header);
-  if (header.failed) return hev__fail(e->err, HEV_ERR_NOMEM, "out of memory for the header");
+  if (header.failed) { /* what the header holds so far is freed too */
+    hev__fbuf_free(&header);
+    return hev__fail(e->err, HEV_ERR_NOMEM, "out of memory for the header");
+  }
   int fresh = 1;
   if (e->o->resume) {
     hev__fleet_journal j;

@@ -116,7 +116,9 @@ static int teardown(void **state) {
                                       "stop.csv.partial.journal", "torn.csv.partial", "torn.csv.partial.journal",
                                       "bad.csv.partial", "bad.csv.partial.journal", "mal.csv", "mal1.csv",
                                       "mal2.csv", "mal4.csv", "malstop.csv", "malp.csv", "victim.csv",
-                                      "victim.link", "v.csv.partial", "v.csv.part-1-of-2", "cr.csv", "cr_out.csv"};
+                                      "victim.link", "v.csv.partial", "v.csv.part-1-of-2", "cr.csv", "cr_out.csv",
+                                      "nomem.csv", "nomem.csv.partial", "nomem.csv.partial.journal",
+                                      "nomem_fleet.csv"};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) remove(path(names[i]));
   return rmdir(dir) == 0 ? 0 : -1;
 }
@@ -395,6 +397,30 @@ static void allocations_through_the_context(void **state) {
   assert_true(c.allocations > 10);
   assert_int_equal(c.live_blocks, 0);
   assert_same_file(path("one.csv"), path("alloc.csv"));
+}
+
+/* An allocation that fails, at every point of a run: HEV_ERR_NOMEM (or a
+ * row that reports it), and nothing left allocated. */
+static void every_failed_allocation_is_freed(void **state) {
+  (void)state;
+  counter c = {0, 0, 0, 0};
+  hev_allocator al = {sizeof al, count_alloc, count_free, &c};
+  hev_fleet_options o = options(1, 0);
+  write_file("nomem_fleet.csv", "id,base,mass_kg\nc1,conventional,1500\nm1,parallel-mild-hatchback,\n");
+  long k = 1;
+  for (;; k++) {
+    hev_context *ctx;
+    assert_int_equal(hev_context_create(&al, &ctx), HEV_OK);
+    c.allocations = 0;
+    c.fail_at = k;
+    int st = hev_fleet_run(ctx, path("nomem_fleet.csv"), path("nomem.csv"), &o, NULL);
+    c.fail_at = 0;
+    if (st != HEV_OK && st != HEV_ERR_NOMEM) fail_msg("allocation %ld failing: status %d: %s", k, st, hev_last_error(ctx));
+    hev_context_destroy(ctx);
+    if (c.live_blocks != 0) fail_msg("allocation %ld failing: %ld blocks not freed", k, c.live_blocks);
+    if (c.allocations < k) break; /* nothing failed: every point was tried */
+  }
+  assert_true(k > 10);
 }
 
 static void expect_fail(const char *fleet, const char *out, const hev_fleet_options *o, int status,
@@ -689,6 +715,7 @@ int main(void) {
       cmocka_unit_test(stopped_runs_resume_to_the_same_bytes),
       cmocka_unit_test(resume_refuses_another_run),
       cmocka_unit_test(allocations_through_the_context),
+      cmocka_unit_test(every_failed_allocation_is_freed),
       cmocka_unit_test(refused_inputs_say_why),
       cmocka_unit_test(merge_refusals),
       cmocka_unit_test(malformed_lines_fail_their_rows_only),
