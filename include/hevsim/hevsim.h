@@ -821,8 +821,10 @@ typedef struct hev_summary {
 } hev_summary;
 
 /** Per-step trace callback of hev_run(): called after every step with the
- * state after it. Calling the library on the same vehicle from it is not
- * supported: the run is in progress.
+ * state after it. The run is in progress: on the same vehicle it may call
+ * the readers (hev_get_state(), hev_get_summary(), hev_vehicle_error());
+ * hev_run(), hev_step(), hev_vehicle_reset() and hev_procedure_run() on it
+ * are refused with HEV_ERR_ARG, and it must not destroy the vehicle.
  * \param user the pointer given to hev_run(), unchanged
  * \param state the state after the step, valid only during the call
  * \return 0 to go on, non-zero to stop the run (hev_run() then returns
@@ -865,7 +867,8 @@ HEV_API const char *hev_vehicle_error(const hev_vehicle *vehicle);
  *        NULL for the defaults; not kept
  * \retval HEV_OK
  * \retval HEV_ERR_ARG vehicle is NULL (no message), options->struct_size is
- *         below the first published size, a reserved field is not 0
+ *         below the first published size, a reserved field is not 0, or
+ *         a call from the trace callback of a run of the vehicle
  * \retval HEV_ERR_RANGE an option out of its range (initial_soc outside
  *         [0, 1] or the battery's window, ...)
  * \retval HEV_ERR_INCONSISTENT options that exclude each other
@@ -889,7 +892,8 @@ HEV_API int hev_vehicle_reset(hev_vehicle *vehicle, const hev_run_options *optio
  * \retval HEV_OK
  * \retval HEV_ERR_ARG vehicle or input is NULL, a struct_size below the
  *         struct's first published size, an input not finite or out of the
- *         ranges of hev_step_input
+ *         ranges of hev_step_input, or a call from the trace callback of a
+ *         run of the vehicle
  * \retval HEV_ERR_SIMULATION no operating point could be found or it is not
  *         finite, or CVODE failed (the detail names the step) */
 HEV_API int hev_step(hev_vehicle *vehicle, const hev_step_input *input, hev_state *state_out);
@@ -919,7 +923,9 @@ HEV_API int hev_get_state(const hev_vehicle *vehicle, hev_state *out);
  * \retval HEV_ERR_ARG vehicle or cycle is NULL, a struct_size below the
  *         first published size, a reserved field not 0, a trace or phases
  *         buffer that is NULL with a capacity, too small for the run, or
- *         whose first element's struct_size is not a valid stride
+ *         whose first element's struct_size is not a valid stride, or a
+ *         call from the trace callback of a run of the vehicle (the run
+ *         goes on)
  * \retval HEV_ERR_RANGE an option out of its range, or more steps than an
  *         int32_t counts
  * \retval HEV_ERR_INCONSISTENT options that exclude each other, or repeat
@@ -1062,7 +1068,8 @@ typedef struct hev_procedure_result {
  * \retval HEV_ERR_ARG vehicle, options or result is NULL, a struct_size
  *         below the first published size, reserved not 0, a phases buffer
  *         that is NULL with a capacity or whose phases[0].struct_size is
- *         not a valid stride
+ *         not a valid stride, a call from the trace callback of a run of
+ *         the vehicle
  * \retval HEV_ERR_RANGE procedure is not an enum hev_procedure, or an
  *         option out of its range
  * \retval HEV_ERR_NOMEM

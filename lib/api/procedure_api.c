@@ -73,6 +73,8 @@ static int figures_finite(hev_vehicle *v, const hev_procedure_result *r) {
 
 int hev_procedure_run(hev_vehicle *v, const hev_procedure_options *options, hev_procedure_result *result) {
   if (!v) return HEV_ERR_ARG;
+  if (v->in_run) /* called from hev_run's trace callback: the procedure's runs would replace that run's */
+    return hev__fail(&v->err, HEV_ERR_ARG, "hev_procedure_run: the vehicle is in a run (called from hev_run's trace callback)");
   hev__err_clear(&v->err);
   if (!options || !result)
     return hev__fail(&v->err, HEV_ERR_ARG, "hev_procedure_run: %s must not be NULL", options ? "result" : "options");

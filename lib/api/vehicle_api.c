@@ -11,6 +11,12 @@
 
 static void apply_options(hev_vehicle *v, const hev_run_options *o);
 
+/* A call that would change a vehicle while hev_run runs it (from the run's
+ * trace callback) is refused: the run would go on from another state. */
+static int refuse_in_run(hev_vehicle *v, const char *fn) {
+  return hev__fail(&v->err, HEV_ERR_ARG, "%s: the vehicle is in a run (called from hev_run's trace callback)", fn);
+}
+
 int hev_vehicle_create(hev_context *ctx, const hev_spec *spec, hev_vehicle **out) {
   hev__err *err = hev__ctx_err(ctx);
   if (!out) return hev__fail(err, HEV_ERR_ARG, "hev_vehicle_create: out must not be NULL");
@@ -179,6 +185,7 @@ static void apply_options(hev_vehicle *v, const hev_run_options *o) {
 
 int hev_vehicle_reset(hev_vehicle *v, const hev_run_options *options) {
   if (!v) return HEV_ERR_ARG;
+  if (v->in_run) return refuse_in_run(v, "hev_vehicle_reset");
   hev__err_clear(&v->err);
   int st = check_options(v, options);
   if (st) return st;
@@ -189,6 +196,7 @@ int hev_vehicle_reset(hev_vehicle *v, const hev_run_options *options) {
 
 int hev_step(hev_vehicle *v, const hev_step_input *in, hev_state *state_out) {
   if (!v) return HEV_ERR_ARG;
+  if (v->in_run) return refuse_in_run(v, "hev_step");
   hev__err_clear(&v->err);
   if (!in) return hev__fail(&v->err, HEV_ERR_ARG, "hev_step: input must not be NULL");
   if (hev__check_struct_size(in->struct_size, HEV__STEP_INPUT_V0_SIZE))
@@ -217,6 +225,7 @@ int hev_get_summary(const hev_vehicle *v, hev_summary *out) {
 int hev_run(hev_vehicle *v, const hev_cycle *cycle, const hev_run_options *options, hev_summary *summary,
             hev_trace_fn sink, void *user) {
   if (!v) return HEV_ERR_ARG;
+  if (v->in_run) return refuse_in_run(v, "hev_run");
   hev__err_clear(&v->err);
   if (!cycle) return hev__fail(&v->err, HEV_ERR_ARG, "hev_run: cycle must not be NULL");
   if (summary && hev__check_struct_size(summary->struct_size, HEV__SUMMARY_V0_SIZE))
@@ -262,10 +271,12 @@ int hev_run(hev_vehicle *v, const hev_cycle *cycle, const hev_run_options *optio
   hev__run_io io = {trace, trace ? trace[0].struct_size : 0, phases ? phases[0].struct_size : 0, phases,
                     phases ? options->phase_capacity : 0, sink, user};
   apply_options(v, options);
+  v->in_run = 1;
   if (options && HAS_FIELD(options, charge_sustaining) && options->charge_sustaining && v->pt.hybrid) {
     double tol = HAS_FIELD(options, cs_tolerance) && options->cs_tolerance > 0.0 ? options->cs_tolerance : 0.0005;
     hev__run_memo_open(v, cycle); /* the search's runs and the final one */
     if ((st = hev__run_charge_sustain(v, cycle, tol))) {
+      v->in_run = 0;
       hev__run_memo_close(v);
       if (summary) hev__vehicle_summary(v, summary);
       return st;
@@ -277,6 +288,7 @@ int hev_run(hev_vehicle *v, const hev_cycle *cycle, const hev_run_options *optio
   int32_t runs = v->cs_runs;
   int again = !runs || trace || phases || sink || memcmp(&v->cs_last_s, &v->s_const, sizeof v->s_const) != 0;
   if (again) st = hev__run_cycle(v, cycle, &io);
+  v->in_run = 0;
   hev__run_memo_close(v);
   v->phases_per_drive = hev__run_phases_per_drive(cycle);
   v->cs_runs = runs;

@@ -82,6 +82,7 @@ struct hev_vehicle {
   int32_t memo_held;        /* a procedure keeps it on for all its runs of one cycle (lib/procedure) */
   int32_t memo_step;        /* the step of the cycle being run, its key there */
   int32_t memo_bounded;     /* the step's feasible count is not read: its replay may be bounded (optimiser.h) */
+  int32_t in_run;           /* hev_run is in progress: its trace callback may only read the vehicle */
 };
 
 /* Build from a validated spec; on failure err names the key. */

@@ -510,6 +510,57 @@ static void default_map_point_by_hand(void **state) {
   hev_context_destroy(ctx);
 }
 
+/* From the trace callback, the calls that would change the vehicle in the
+ * run are refused and the run goes on as without them; the readers work,
+ * and so does another vehicle. */
+typedef struct nested {
+  hev_vehicle *v, *other;
+  const hev_cycle *c;
+  int calls, refused, read_ok, other_ok;
+} nested;
+static int call_back_in(void *user, const hev_state *s) {
+  nested *n = user;
+  hev_state g;
+  memset(&g, 0, sizeof g);
+  g.struct_size = sizeof g;
+  if (hev_get_state(n->v, &g) == HEV_OK && memcmp(&g, s, sizeof g) == 0) n->read_ok++;
+  if (++n->calls != 5) return 0;
+  hev_step_input in = HEV_STEP_INPUT_INIT;
+  hev_procedure_options po = HEV_PROCEDURE_OPTIONS_INIT;
+  hev_procedure_result pr;
+  memset(&pr, 0, sizeof pr);
+  pr.struct_size = sizeof pr;
+  n->refused += hev_run(n->v, n->c, NULL, NULL, NULL, NULL) == HEV_ERR_ARG;
+  CONTAINS(hev_vehicle_error(n->v), "hev_run: the vehicle is in a run");
+  n->refused += hev_step(n->v, &in, NULL) == HEV_ERR_ARG;
+  n->refused += hev_vehicle_reset(n->v, NULL) == HEV_ERR_ARG;
+  n->refused += hev_procedure_run(n->v, &po, &pr) == HEV_ERR_ARG;
+  n->other_ok = hev_run(n->other, n->c, NULL, NULL, NULL, NULL) == HEV_OK;
+  return 0;
+}
+
+static void calls_from_the_trace_callback(void **state) {
+  (void)state;
+  hev_context *ctx;
+  hev_cycle *c;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  assert_int_equal(hev_cycle_builtin(ctx, "wltc3b", &c), HEV_OK);
+  hev_vehicle *v = make(ctx, "conventional", NULL, 0), *other = make(ctx, "conventional", NULL, 0);
+  hev_summary ref = run(v, c, NULL, NULL);
+  nested n = {v, other, c, 0, 0, 0, 0};
+  hev_summary got = run(v, c, call_back_in, &n);
+  assert_int_equal(n.refused, 4);
+  assert_int_equal(n.read_ok, n.calls);
+  assert_int_equal(n.other_ok, 1);
+  assert_memory_equal(&got, &ref, sizeof got);
+  hev_summary after = run(v, c, NULL, NULL);
+  assert_memory_equal(&after, &ref, sizeof after);
+  hev_vehicle_destroy(v);
+  hev_vehicle_destroy(other);
+  hev_cycle_destroy(c);
+  hev_context_destroy(ctx);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(cycle_energy_matches_gtr15_annex7),
@@ -523,6 +574,7 @@ int main(void) {
     cmocka_unit_test(over_speed_is_a_deficit),
     cmocka_unit_test(tiny_distance_and_trace_stride),
     cmocka_unit_test(default_map_point_by_hand),
+    cmocka_unit_test(calls_from_the_trace_callback),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
