@@ -98,6 +98,7 @@ HOT void put_v(const hk_cand_v *restrict r, hev__vm mech_f, hev__vm mech_p, int3
 typedef struct lane_block {
   hk_plan_v plan;
   hk_cand_v r;
+  int32_t at; /* its first candidate */
 } lane_block;
 
 size_t LANE_ENTRY(hev__hybrid_lane_bytes)(const hev__powertrain *pt) {
@@ -210,23 +211,28 @@ HOT int planned_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const h
                   const hev__cost_bound *bound, const hev__cand_soa *out) {
   if (sh.kind == HEV__COL_SERIES && c->grid) return series_grid_v(pt, hs, c, sh, bound, out);
   lane_block *w = (lane_block *)(((uintptr_t)out->lanes + 63) & ~(uintptr_t)63);
-  int32_t nb = (c->n_levels + LANES - 1) / LANES, slots = n_slots_v(sh);
+  int32_t nb = (c->n_levels + LANES - 1) / LANES, slots = n_slots_v(sh), n = 0;
   split_floor fl;
   int floor = sh.kind == HEV__COL_SPLIT && bound && c->grid && split_floor_at(pt, hs, c, bound, &fl);
+  /* The blocks planned, w[0 .. n - 1]; a block the floor leaves out gets
+   * its flags only (with a bound the column is not recorded, and the
+   * optimiser reads nothing else of an infeasible candidate). */
   for (int32_t b = 0; b < nb; b++) {
-    if (floor && split_floor_out(c, &fl, b * LANES)) { /* no candidate of the block can win: no plan */
-      cand_init_v(&w[b].r, c);
-      w[b].r.feasible = hev__false();
-      for (int k = 0; k < LANES; k++) out->gear[b * LANES + k] = c->gear;
+    int32_t l = b * LANES;
+    if (floor && split_floor_out(c, &fl, l)) { /* no candidate of the block can win: no plan */
+      hev__store_flags(out->feasible + l, hev__false());
+      hev__store_flags(out->preferred + l, hev__false());
       continue;
     }
-    plan_v(pt, hs, c, sh, b * LANES, &w[b].plan, &w[b].r, out->gear + b * LANES);
+    w[n].at = l;
+    plan_v(pt, hs, c, sh, l, &w[n].plan, &w[n].r, out->gear + l);
+    n++;
   }
   if (bound) { /* hev__cost_bound with lossless machines: out before their maps */
     double fixed = hs->dcdc_hv_W + pt->eps.hv_aux_W;
     hev__vd s = hev__splat(bound->s_per_lhv), cost = hev__splat(bound->cost);
     hev__vd tol0 = hev__splat(fabs(bound->cost)), fixed_v = hev__splat(fixed), fixed_abs = hev__splat(fabs(fixed));
-    for (int32_t b = 0; b < nb; b++) {
+    for (int32_t b = 0; b < n; b++) {
       hk_cand_v *r = &w[b].r;
       if (!hev__any(r->feasible)) continue; /* its plan may be unset */
       hev__vd p = r->sum_el_W + fixed_v, mag = hev__abs(r->sum_el_W) + fixed_abs;
@@ -240,18 +246,23 @@ HOT int planned_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const h
     }
   }
   for (int32_t s = 0; s < slots; s++)
-    for (int32_t b = 0; b < nb; b++)
+    for (int32_t b = 0; b < n; b++)
       if (hev__any(w[b].r.feasible)) slot_v(pt, c, sh, s, &w[b].plan, &w[b].r);
   hev__vm any = hev__false();
-  for (int32_t b = 0; b < nb; b++) {
+  for (int32_t b = 0; b < n; b++) {
+    int32_t l = w[b].at;
     hev__vm mech_f = w[b].r.feasible, mech_p = w[b].r.preferred;
     if (hev__any(mech_f)) {
       bus_v(pt, hs, &w[b].r);
       battery_v(pt, hs, &w[b].r);
       /* the lanes past the column's end are never read: not counted */
-      any = hev__or(any, hev__and(w[b].r.feasible, hev__lt(hev__iota(b * LANES), hev__splat((double)c->n_levels))));
+      any = hev__or(any, hev__and(w[b].r.feasible, hev__lt(hev__iota(l), hev__splat((double)c->n_levels))));
+    } else if (bound) { /* not recorded: the flags are all the optimiser reads */
+      hev__store_flags(out->feasible + l, hev__false());
+      hev__store_flags(out->preferred + l, hev__false());
+      continue;
     }
-    put_v(&w[b].r, mech_f, mech_p, b * LANES, out);
+    put_v(&w[b].r, mech_f, mech_p, l, out);
   }
   return hev__any(any);
 }
