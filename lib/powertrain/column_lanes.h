@@ -121,29 +121,41 @@ HOT int series_grid_v(const hev__powertrain *pt, const hev__hybrid_step *hs, con
   hev__vd s = hev__splat(bound ? bound->s_per_lhv : 0.0), cost = hev__splat(bound ? bound->cost : 0.0);
   hev__vd cost_abs = hev__abs(cost);
   hev__vm any = hev__false();
+  const hev__cand *one = c->n_tractions == 1 ? &hs->trac_cand[c->first_traction] : NULL;
   for (int32_t l = 0; l < c->n_levels; l += LANES) {
-    double fuel[LANES], p_ice[LANES], sum_el[LANES];
-    int32_t feasible[LANES], preferred[LANES];
-    for (int k = 0; k < LANES; k++) {
-      int32_t t = c->first_traction + (l + k) % c->n_tractions, kk = (l + k) / c->n_tractions;
-      const hev__cand *tc = &hs->trac_cand[t];
-      fuel[k] = g->fuel[kk];
-      p_ice[k] = g->p_ice[kk];
-      sum_el[k] = tc->sum_el_W;
-      for (int32_t i = 0; i < sh.n_gen; i++) sum_el[k] = sum_el[k] + g->gen_el[i][kk];
-      feasible[k] = tc->feasible && (g->mech[kk] & 1);
-      preferred[k] = (g->mech[kk] & 2) != 0;
-      out->gear[l + k] = tc->gear;
-    }
     hk_cand_v r;
     cand_init_v(&r, c);
     r.ice_on = 1;
-    r.feasible = hev__mask(feasible);
-    r.preferred = hev__mask(preferred);
-    r.fuel_map_g_per_s = hev__load(fuel);
+    if (one) { /* one traction part: level l is the row's entry l, four in a row */
+      hev__vd sum = hev__splat(one->sum_el_W);
+      for (int32_t i = 0; i < sh.n_gen; i++) sum = sum + hev__load(g->gen_el[i] + l);
+      r.sum_el_W = sum;
+      r.feasible = one->feasible ? hev__mask_bit(g->mech + l, 1) : hev__false();
+      r.preferred = hev__mask_bit(g->mech + l, 2);
+      r.fuel_map_g_per_s = hev__load(g->fuel + l);
+      r.ice_power_W = hev__load(g->p_ice + l);
+      for (int k = 0; k < LANES; k++) out->gear[l + k] = one->gear;
+    } else {
+      double fuel[LANES], p_ice[LANES], sum_el[LANES];
+      int32_t feasible[LANES], preferred[LANES];
+      for (int k = 0; k < LANES; k++) {
+        int32_t t = c->first_traction + (l + k) % c->n_tractions, kk = (l + k) / c->n_tractions;
+        const hev__cand *tc = &hs->trac_cand[t];
+        fuel[k] = g->fuel[kk];
+        p_ice[k] = g->p_ice[kk];
+        sum_el[k] = tc->sum_el_W;
+        for (int32_t i = 0; i < sh.n_gen; i++) sum_el[k] = sum_el[k] + g->gen_el[i][kk];
+        feasible[k] = tc->feasible && (g->mech[kk] & 1);
+        preferred[k] = (g->mech[kk] & 2) != 0;
+        out->gear[l + k] = tc->gear;
+      }
+      r.feasible = hev__mask(feasible);
+      r.preferred = hev__mask(preferred);
+      r.fuel_map_g_per_s = hev__load(fuel);
+      r.ice_power_W = hev__load(p_ice);
+      r.sum_el_W = hev__load(sum_el);
+    }
     r.fuel_g_per_s = factor * r.fuel_map_g_per_s; /* ice_put's, without a fuel cut */
-    r.ice_power_W = hev__load(p_ice);
-    r.sum_el_W = hev__load(sum_el);
     bus_v(pt, hs, &r);
     hev__vm mech_f = r.feasible, mech_p = r.preferred;
     if (bound) {

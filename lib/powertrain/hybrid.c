@@ -351,7 +351,11 @@ void hev__hybrid_grid_fill(hev__powertrain *pt, void *mem) {
       for (int32_t p = 0; p < HEV_EM_COUNT; p++) hs.node_first[p] = -1;
       hs.nodes = nodes;
       hs.cap_nodes = 2;
-      if (!split) gen_nodes(pt, &hs, pt->avail[HEV__PM_SERIES].j_ch, c.w_ice, &c);
+      if (!split) {
+        gen_nodes(pt, &hs, pt->avail[HEV__PM_SERIES].j_ch, c.w_ice, &c);
+        for (int32_t k = 0; k < c.n_gen; k++) row->gen[k] = *c.gen[k];
+        row->ice.n_gen = c.n_gen;
+      }
       hk_shape sh = hev__shape_of(&c, HEV__COL_SERIES);
       for (int32_t k = 0; k < S; k++) {
         hk_cand_1 r;
@@ -416,11 +420,14 @@ static void deepen(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column 
   case HEV__COL_SERIES:
     if (!hs->traction_ready) traction_parts(pt, hs, c->mode, c->first_traction, 0);
     c->grid = grid_row(pt, 0, c->grid_speed);
-    if (c->grid)
+    if (c->grid) { /* the ICE and its generators at the grid's speed */
       ice_from_grid(c->grid, c);
-    else
+      c->n_gen = c->grid->ice.n_gen;
+      for (int32_t k = 0; k < c->n_gen; k++) c->gen[k] = &c->grid->gen[k];
+    } else {
       ice_at(pt, c->w_ice, c);
-    gen_nodes(pt, hs, a->j_ch, c->w_ice, c);
+      gen_nodes(pt, hs, a->j_ch, c->w_ice, c);
+    }
     break;
   case HEV__COL_SPLIT:
     c->grid = grid_row(pt, 1, c->grid_speed);

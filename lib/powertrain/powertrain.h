@@ -235,6 +235,7 @@ typedef struct hev__column {
  * generators give, the bits the search computes. */
 typedef struct hev__grid_row {
   hev__column ice; /* the column's ICE fields at that speed: w_ice, inv_w_ice, t_max, t_lim, t_pref, p_max, row */
+  hev__em_node gen[2]; /* series: the generators' nodes at that speed (ice.n_gen of them; a column's gen points here) */
   const double *fuel;      /* the map's fuel rate */
   const double *t_ice;     /* split: the ICE's torque */
   const double *p_ice;     /* series: the ICE's power */
