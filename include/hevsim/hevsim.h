@@ -1034,7 +1034,7 @@ typedef struct hev_procedure_result {
   /* plug-ins (phev-wltp) */
   int32_t cd_cycles;             /**< cycles the charge-depleting test drove, the confirmation cycle included */
   int32_t cd_transition_cycle;   /**< n, 1-based: the cycle before the first below the break-off criterion */
-  int32_t cd_break_off_reached;  /**< 0: max_cd_cycles ran out first (then every cycle counts as depleting) */
+  int32_t cd_break_off_reached;  /**< 0: max_cd_cycles ran out first, beyond 800 km (then every cycle counts as depleting; short of 800 km the procedure is refused) */
   int32_t reserved1;             /**< padding that keeps the next field 8-byte aligned; no meaning */
   double cd_range_km;            /**< R_CDC: distance to the end of the transition cycle */
   double cd_electric_range_km;   /**< distance until the SoC came down to the CS level */

@@ -260,6 +260,17 @@ static int plug_in(const ctx *c, const hev_procedure_options *po, int32_t max_cy
     if (confirmation || n_cycles >= max_cycles) break;
     n_cycles = 2 * n_cycles < max_cycles ? 2 * n_cycles : max_cycles;
   }
+  if (!confirmation && s.distance_km < HEV__UF_DN_KM) {
+    /* the undriven rest of the depletion would be weighted as charge-
+     * sustaining: a biased figure (GTR 15 Annex 8 para. 3.2.4.5.1); beyond
+     * d_n the utility factor no longer grows and the rest weighs nothing */
+    st = hev__fail(&v->err, HEV_ERR_INCONSISTENT,
+                   "phev-wltp: no cycle of the charge-depleting test reached the break-off criterion (relative "
+                   "energy change below %g %%) within max_cd_cycles = %d (%.1f km, less than the %g km over which "
+                   "the utility factor grows): raise max_cd_cycles",
+                   HEV__BREAK_OFF_PERCENT, (int)max_cycles, s.distance_km, HEV__UF_DN_KM);
+    goto done;
+  }
   res->cd_break_off_reached = confirmation > 0;
   res->cd_cycles = confirmation ? confirmation : n_cycles;
   res->cd_transition_cycle = confirmation ? confirmation - 1 : n_cycles;

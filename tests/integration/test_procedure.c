@@ -522,11 +522,36 @@ static void cs_test_without_fuel_refused(void **state) {
   drop(&f);
 }
 
+/* A charge-depleting test cut short by max_cd_cycles before its break-off,
+ * and short of d_n = 800 km, would weigh the undriven rest of the depletion
+ * as charge-sustaining (62 g/km against 11 for the range extender): refused,
+ * naming the option. With enough cycles the same vehicle breaks off. */
+static void cd_test_cut_short_refused(void **state) {
+  (void)state;
+  fixture f;
+  make(&f, "series-rex-hatchback");
+  hev_procedure_options po = HEV_PROCEDURE_OPTIONS_INIT;
+  hev_procedure_result r = {0};
+  r.struct_size = sizeof r;
+  po.procedure = HEV_PROCEDURE_PHEV_WLTP;
+  po.max_cd_cycles = 2;
+  assert_int_equal(hev_procedure_run(f.v, &po, &r), HEV_ERR_INCONSISTENT);
+  CONTAINS(hev_vehicle_error(f.v), "phev-wltp: no cycle of the charge-depleting test reached the break-off criterion");
+  CONTAINS(hev_vehicle_error(f.v), "within max_cd_cycles = 2 (46.5 km, less than the 800 km over which the utility "
+                                   "factor grows): raise max_cd_cycles");
+  po.max_cd_cycles = 0; /* 64 */
+  assert_int_equal(hev_procedure_run(f.v, &po, &r), HEV_OK);
+  assert_int_equal(r.cd_break_off_reached, 1);
+  assert_true(r.cd_cycles > 2);
+  drop(&f);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(phases_add_up),  cmocka_unit_test(phases_refused),  cmocka_unit_test(phases_of_a_stopped_run),  cmocka_unit_test(ice_start_options),
       cmocka_unit_test(wltp_headline),  cmocka_unit_test(ftp75_weighting), cmocka_unit_test(jump_interpolated), cmocka_unit_test(phev_weighting),
       cmocka_unit_test(procedure_refused),   cmocka_unit_test(cold_start_conventional), cmocka_unit_test(cs_test_without_fuel_refused),
+      cmocka_unit_test(cd_test_cut_short_refused),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
