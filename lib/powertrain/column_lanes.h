@@ -183,19 +183,25 @@ HOT int series_grid_v(const hev__powertrain *pt, const hev__hybrid_step *hs, con
  * than the bound needs no plan: the bound would leave them all out after
  * it, or they are infeasible. */
 typedef struct split_floor {
+  const hev__grid_row *g;
   hev__vd s, cost, base, a, k_pla, ring_k, mag0, factor, slack;
 } split_floor;
 
+/* The floor of a split column at its grid row g, from the column's speeds
+ * alone; 0 if there is none to take. */
 HOT int split_floor_at(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
-                       const hev__cost_bound *bound, split_floor *f) {
-  double fixed = hs->dcdc_hv_W + pt->eps.hv_aux_W, s = bound->s_per_lhv, k_pla = c->pla_row.w * c->pla_k;
-  if (!(s >= 0.0) || !isfinite(bound->cost) || !c->pla_row.speed_ok) return 0;
+                       const hev__grid_row *g, const hev__cost_bound *bound, split_floor *f) {
+  double fixed = hs->dcdc_hv_W + pt->eps.hv_aux_W, s = bound->s_per_lhv, w_pla, pla_k, ring_k;
+  if (!g || !(s >= 0.0) || !isfinite(bound->cost) || !(c->fuel_factor > 0.0 && c->fuel_factor < INFINITY)) return 0;
+  hev__split_factors(pt, c->w_ice, hs->w_fd, &w_pla, &pla_k, &ring_k);
+  double k_pla = w_pla * pla_k;
+  f->g = g;
   f->s = hev__splat(s);
   f->cost = hev__splat(bound->cost);
   f->base = hev__splat(fixed + hs->p_fd_in_W);
-  f->a = hev__splat(c->ring_k - k_pla);
+  f->a = hev__splat(ring_k - k_pla);
   f->k_pla = hev__splat(k_pla);
-  f->ring_k = hev__splat(c->ring_k);
+  f->ring_k = hev__splat(ring_k);
   f->mag0 = hev__splat(fabs(fixed) + fabs(hs->p_fd_in_W));
   f->factor = hev__splat(c->fuel_factor);
   /* output_side's 1e-6 W at the wheels, at the final-drive input, twice over */
@@ -204,8 +210,8 @@ HOT int split_floor_at(const hev__powertrain *pt, const hev__hybrid_step *hs, co
 }
 
 /* 1 if no candidate of the block at l can cost less than the bound. */
-HOT int split_floor_out(const hev__column *c, const split_floor *f, int32_t l) {
-  hev__vd T = hev__load(c->grid->t_ice + l), fuel = f->factor * hev__load(c->grid->fuel + l);
+HOT int split_floor_out(const split_floor *f, int32_t l) {
+  hev__vd T = hev__load(f->g->t_ice + l), fuel = f->factor * hev__load(f->g->fuel + l);
   hev__vd p = f->base - f->a * T;
   hev__vd mag = f->mag0 + hev__abs(f->k_pla * T) + hev__abs(f->ring_k * T) + hev__abs(f->a * T);
   hev__vd tol = 1e-12 * (hev__abs(fuel) + f->s * mag) + f->slack;
@@ -225,13 +231,13 @@ HOT int planned_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const h
   lane_block *w = (lane_block *)(((uintptr_t)out->lanes + 63) & ~(uintptr_t)63);
   int32_t nb = (c->n_levels + LANES - 1) / LANES, slots = n_slots_v(sh), n = 0;
   split_floor fl;
-  int floor = sh.kind == HEV__COL_SPLIT && bound && c->grid && split_floor_at(pt, hs, c, bound, &fl);
+  int floor = sh.kind == HEV__COL_SPLIT && bound && split_floor_at(pt, hs, c, c->grid, bound, &fl);
   /* The blocks planned, w[0 .. n - 1]; a block the floor leaves out gets
    * its flags only (with a bound the column is not recorded, and the
    * optimiser reads nothing else of an infeasible candidate). */
   for (int32_t b = 0; b < nb; b++) {
     int32_t l = b * LANES;
-    if (floor && split_floor_out(c, &fl, l)) { /* no candidate of the block can win: no plan */
+    if (floor && split_floor_out(&fl, l)) { /* no candidate of the block can win: no plan */
       hev__store_flags(out->feasible + l, hev__false());
       hev__store_flags(out->preferred + l, hev__false());
       continue;

@@ -436,11 +436,11 @@ static void deepen(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column 
     else
       ice_at(pt, c->w_ice, c);
     par_nodes(pt, hs, a, 0.0, 0.0, c); /* the output machines on the ring and the wheels */
-    /* eq. 6: the planetary machine's speed is fixed by the ICE's and the ring's */
-    hev__em_row_at(&pt->em[HEV_EM_P2_PLA],
-                   pt->planetary.sun_reduction * hev__pla_sun_speed(&pt->planetary, c->w_ice, hs->w_fd), &c->pla_row);
-    c->pla_k = hev__pla_machine_torque(&pt->planetary, 1.0); /* eq. 5 is linear in the ICE torque */
-    c->ring_k = hev__pla_output_torque(&pt->planetary, 1.0) * hs->w_fd;
+    /* eq. 6: the planetary machine's speed is fixed by the ICE's and the
+     * ring's; eq. 5 is linear in the ICE torque */
+    double w_pla;
+    hev__split_factors(pt, c->w_ice, hs->w_fd, &w_pla, &c->pla_k, &c->ring_k);
+    hev__em_row_at(&pt->em[HEV_EM_P2_PLA], w_pla, &c->pla_row);
     break;
   default: break; /* at rest with the ICE stopped: nothing turns */
   }

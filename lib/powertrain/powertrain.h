@@ -243,6 +243,17 @@ typedef struct hev__grid_row {
   const int32_t *mech;     /* series: bit 0 feasible as far as the ICE and generators decide, bit 1 within the torque reserve */
 } hev__grid_row;
 
+/* A split column's planetary factors at ICE speed w_ice and final-drive
+ * speed w_fd: the planetary machine's speed (eq. 6), its torque per ICE
+ * torque (eq. 5, linear) and the ring's power at the final drive per ICE
+ * torque. */
+static inline void hev__split_factors(const hev__powertrain *pt, double w_ice, double w_fd, double *w_pla,
+                                      double *pla_k, double *ring_k) {
+  *w_pla = pt->planetary.sun_reduction * hev__pla_sun_speed(&pt->planetary, w_ice, w_fd);
+  *pla_k = hev__pla_machine_torque(&pt->planetary, 1.0);
+  *ring_k = hev__pla_output_torque(&pt->planetary, 1.0) * w_fd;
+}
+
 /* What the columns of one step share. */
 typedef struct hev__hybrid_step {
   hev__demand demand;
