@@ -54,6 +54,11 @@ static int check(hev_vehicle *v, const hev_procedure_options *o) {
                      (unsigned)HEV__PHASE_RESULT_V0_SIZE, o->phases[0].struct_size);
   if (o->procedure == HEV_PROCEDURE_PHEV_WLTP && !v->pt.hybrid)
     return hev__fail(&v->err, HEV_ERR_UNSUPPORTED, "phev-wltp: the vehicle has no traction battery to deplete");
+  if (o->procedure == HEV_PROCEDURE_PHEV_WLTP && !v->off_vehicle_charging)
+    return hev__fail(&v->err, HEV_ERR_UNSUPPORTED,
+                     "phev-wltp: the vehicle is not charged off-vehicle (battery.off_vehicle_charging is no): the "
+                     "utility-factor weighting is for plug-in hybrids (GTR 15 Annex 8 para. 4.2.1); run wltp, or set "
+                     "battery.off_vehicle_charging=yes for a plug-in hybrid");
   return HEV_OK;
 }
 

@@ -228,6 +228,7 @@ static int build_hybrid(struct hev_vehicle *v, const struct hev_spec *s, hev__ve
   pt->n_ice_speed = (int32_t)hev__spec_num(s, HEV__K_CTRL_ICE_SPEEDS);
   v->memo_bytes = (size_t)hev__spec_num(s, HEV__K_CTRL_CS_MEMO) << 20; /* <= 2 GiB: fits a 32-bit size_t */
   v->soc0 = v->soc0_spec = hev__spec_num(s, HEV__K_BAT_SOC0);
+  v->off_vehicle_charging = hev__spec_choice(s, HEV__K_BAT_OVC) == 0; /* yes|no */
   v->s_const = v->s_const_spec = pt->ecms.s_const;
   for (int32_t m = 0; m < HEV__PM_COUNT; m++) hev__layout_availability(&pt->layout, m, &pt->avail[m]);
   int32_t n_cols = hev__hybrid_max_columns(pt);

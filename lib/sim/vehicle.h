@@ -56,6 +56,7 @@ struct hev_vehicle {
   double soc0;        /* initial SoC of the run */
   double s_const;     /* equivalence factor in force (ecms.s_const, or the run's) */
   double soc0_spec, s_const_spec; /* the vehicle description's */
+  int32_t off_vehicle_charging; /* battery.off_vehicle_charging: a plug-in hybrid (phev-wltp) */
   int32_t cs_runs, cs_balanced;   /* the last charge-sustaining search: its runs */
   double cs_last_s;               /* the s of its last run (the vehicle's state is that run's) */
   int32_t cs_status;              /* enum hev_cs_status */

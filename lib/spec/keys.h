@@ -175,6 +175,8 @@
       "Cell internal resistance when discharging at each battery.r0.soc point (> 0).") \
   ARR(BAT_R0_CHG, "battery.r0.charge_ohm", "ohm", 0.0, 100.0, 2, 1024, "chemistry default", \
       "Cell internal resistance when charging at each battery.r0.soc point (> 0).") \
+  CHO(BAT_OVC, "battery.off_vehicle_charging", "yes|no", "no", \
+      "Whether the traction battery is charged from the mains (an off-vehicle charging, plug-in hybrid): the phev-wltp procedure weights its charge-depleting test by the utility factor, which the regulation gives such vehicles only (GTR 15 Annex 8 para. 4.2.1; docs/procedures.md).") \
   NUM(ECMS_S, "ecms.s_const", "1", 2.5, 0.05, 50.0, 0, \
       "Constant equivalence factor s_const of eq. 11; a charge-sustaining run (hevsim run --cs) searches it.") \
   NUM(ECMS_SOC_TARGET, "ecms.soc_target", "1", HEV__DERIVED, 0.0, 1.0, 0, \

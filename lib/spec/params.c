@@ -309,7 +309,7 @@ int hev__spec_validate_components(const struct hev_spec *s, hev__err *err) {
       return hev__fail(err, HEV_ERR_INCONSISTENT,
                        "battery.energy_kWh: a %s hybrid needs a traction battery (give its nominal energy)",
                        hev__spec_str(s, HEV__K_ARCHITECTURE));
-    return unused_keys(s, HEV__K_BAT_VOLTAGE, HEV__K_BAT_R0_CHG - HEV__K_BAT_VOLTAGE + 1,
+    return unused_keys(s, HEV__K_BAT_VOLTAGE, HEV__K_BAT_OVC - HEV__K_BAT_VOLTAGE + 1,
                        "the vehicle has no traction battery", "battery.energy_kWh is 0", err);
   }
   if (!hybrid)

@@ -526,6 +526,30 @@ static void cs_test_without_fuel_refused(void **state) {
  * and short of d_n = 800 km, would weigh the undriven rest of the depletion
  * as charge-sustaining (62 g/km against 11 for the range extender): refused,
  * naming the option. With enough cycles the same vehicle breaks off. */
+/* phev-wltp weights by the utility factor only a vehicle charged from the
+ * mains (GTR 15 Annex 8 para. 4.2.1): a full hybrid is refused, naming the
+ * key; with the key set it runs. */
+static void phev_wltp_needs_off_vehicle_charging(void **state) {
+  (void)state;
+  fixture f;
+  make(&f, "parallel-full-suv");
+  hev_procedure_options po = HEV_PROCEDURE_OPTIONS_INIT;
+  hev_procedure_result r = {0};
+  r.struct_size = sizeof r;
+  po.procedure = HEV_PROCEDURE_PHEV_WLTP;
+  assert_int_equal(hev_procedure_run(f.v, &po, &r), HEV_ERR_UNSUPPORTED);
+  CONTAINS(hev_vehicle_error(f.v), "phev-wltp: the vehicle is not charged off-vehicle (battery.off_vehicle_charging is "
+                                   "no)");
+  drop(&f);
+  assert_int_equal(hev_context_create(NULL, &f.ctx), HEV_OK);
+  assert_int_equal(hev_spec_from_preset(f.ctx, "parallel-full-suv", &f.spec), HEV_OK);
+  assert_int_equal(hev_spec_set_string(f.spec, "battery.off_vehicle_charging", "yes"), HEV_OK);
+  assert_int_equal(hev_vehicle_create(f.ctx, f.spec, &f.v), HEV_OK);
+  assert_int_equal(hev_procedure_run(f.v, &po, &r), HEV_OK);
+  assert_true(r.cd_cycles >= 1);
+  drop(&f);
+}
+
 static void cd_test_cut_short_refused(void **state) {
   (void)state;
   fixture f;
@@ -552,6 +576,7 @@ int main(void) {
       cmocka_unit_test(wltp_headline),  cmocka_unit_test(ftp75_weighting), cmocka_unit_test(jump_interpolated), cmocka_unit_test(phev_weighting),
       cmocka_unit_test(procedure_refused),   cmocka_unit_test(cold_start_conventional), cmocka_unit_test(cs_test_without_fuel_refused),
       cmocka_unit_test(cd_test_cut_short_refused),
+      cmocka_unit_test(phev_wltp_needs_off_vehicle_charging),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
