@@ -522,51 +522,51 @@ static void cs_test_without_fuel_refused(void **state) {
   drop(&f);
 }
 
+/* phev-wltp of the fixture's vehicle with max_cd_cycles (0: 64). */
+static int phev_wltp(fixture *f, int32_t max_cd_cycles, hev_procedure_result *r) {
+  hev_procedure_options po = HEV_PROCEDURE_OPTIONS_INIT;
+  po.procedure = HEV_PROCEDURE_PHEV_WLTP;
+  po.max_cd_cycles = max_cd_cycles;
+  memset(r, 0, sizeof *r);
+  r->struct_size = sizeof *r;
+  return hev_procedure_run(f->v, &po, r);
+}
+
 /* A charge-depleting test cut short by max_cd_cycles before its break-off,
  * and short of d_n = 800 km, would weigh the undriven rest of the depletion
  * as charge-sustaining (62 g/km against 11 for the range extender): refused,
  * naming the option. With enough cycles the same vehicle breaks off. */
+static void cd_test_cut_short_refused(void **state) {
+  (void)state;
+  fixture f;
+  hev_procedure_result r;
+  make(&f, "series-rex-hatchback");
+  assert_int_equal(phev_wltp(&f, 2, &r), HEV_ERR_INCONSISTENT);
+  CONTAINS(hev_vehicle_error(f.v), "phev-wltp: no cycle of the charge-depleting test reached the break-off criterion");
+  CONTAINS(hev_vehicle_error(f.v), "within max_cd_cycles = 2 (46.5 km, less than the 800 km over which the utility "
+                                   "factor grows): raise max_cd_cycles");
+  assert_int_equal(phev_wltp(&f, 0, &r), HEV_OK);
+  assert_int_equal(r.cd_break_off_reached, 1);
+  assert_true(r.cd_cycles > 2);
+  drop(&f);
+}
+
 /* phev-wltp weights by the utility factor only a vehicle charged from the
  * mains (GTR 15 Annex 8 para. 4.2.1): a full hybrid is refused, naming the
  * key; with the key set it runs. */
 static void phev_wltp_needs_off_vehicle_charging(void **state) {
   (void)state;
   fixture f;
+  hev_procedure_result r;
   make(&f, "parallel-full-suv");
-  hev_procedure_options po = HEV_PROCEDURE_OPTIONS_INIT;
-  hev_procedure_result r = {0};
-  r.struct_size = sizeof r;
-  po.procedure = HEV_PROCEDURE_PHEV_WLTP;
-  assert_int_equal(hev_procedure_run(f.v, &po, &r), HEV_ERR_UNSUPPORTED);
+  assert_int_equal(phev_wltp(&f, 0, &r), HEV_ERR_UNSUPPORTED);
   CONTAINS(hev_vehicle_error(f.v), "phev-wltp: the vehicle is not charged off-vehicle (battery.off_vehicle_charging is "
                                    "no)");
-  drop(&f);
-  assert_int_equal(hev_context_create(NULL, &f.ctx), HEV_OK);
-  assert_int_equal(hev_spec_from_preset(f.ctx, "parallel-full-suv", &f.spec), HEV_OK);
+  hev_vehicle_destroy(f.v);
   assert_int_equal(hev_spec_set_string(f.spec, "battery.off_vehicle_charging", "yes"), HEV_OK);
   assert_int_equal(hev_vehicle_create(f.ctx, f.spec, &f.v), HEV_OK);
-  assert_int_equal(hev_procedure_run(f.v, &po, &r), HEV_OK);
+  assert_int_equal(phev_wltp(&f, 0, &r), HEV_OK);
   assert_true(r.cd_cycles >= 1);
-  drop(&f);
-}
-
-static void cd_test_cut_short_refused(void **state) {
-  (void)state;
-  fixture f;
-  make(&f, "series-rex-hatchback");
-  hev_procedure_options po = HEV_PROCEDURE_OPTIONS_INIT;
-  hev_procedure_result r = {0};
-  r.struct_size = sizeof r;
-  po.procedure = HEV_PROCEDURE_PHEV_WLTP;
-  po.max_cd_cycles = 2;
-  assert_int_equal(hev_procedure_run(f.v, &po, &r), HEV_ERR_INCONSISTENT);
-  CONTAINS(hev_vehicle_error(f.v), "phev-wltp: no cycle of the charge-depleting test reached the break-off criterion");
-  CONTAINS(hev_vehicle_error(f.v), "within max_cd_cycles = 2 (46.5 km, less than the 800 km over which the utility "
-                                   "factor grows): raise max_cd_cycles");
-  po.max_cd_cycles = 0; /* 64 */
-  assert_int_equal(hev_procedure_run(f.v, &po, &r), HEV_OK);
-  assert_int_equal(r.cd_break_off_reached, 1);
-  assert_true(r.cd_cycles > 2);
   drop(&f);
 }
 
