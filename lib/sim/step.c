@@ -319,7 +319,6 @@ static int hybrid_step(struct hev_vehicle *v, const hev__demand *d, double dt, d
       }
     }
   }
-  if (found && !v->hop.admitted) v->tot.control_overrides++; /* counted and reported */
   if (!found)
     return hev__fail(&v->err, HEV_ERR_SIMULATION,
                      "step %d: no operating point at %.4g km/h, %.4g kW at the wheels, SoC %.4f (battery, machine and "
@@ -348,6 +347,7 @@ static int hybrid_step(struct hev_vehicle *v, const hev__demand *d, double dt, d
 
   double aux_W = pt->eps.lv_load_W + pt->eps.hv_aux_W; /* supplied from the bus */
   hev__totals *t = &v->tot;
+  if (!op->admitted) t->control_overrides++; /* counted and reported */
   account(v, op, d, dt, deficit, aux_W);
   t->em_J += op->loss_em_W * dt;
   t->dcdc_J += op->loss_dcdc_W * dt;
