@@ -107,6 +107,14 @@ size_t LANE_ENTRY(hev__hybrid_lane_bytes)(const hev__powertrain *pt) {
   return blocks * sizeof(lane_block) + 64; /* and room to align */
 }
 
+/* The candidates of r the bound leaves feasible by their terminal power
+ * (hev__replay_beyond in lanes: the cost is at least fuel + s P_bat). */
+HOT hev__vm beyond_v(const hev__cost_bound *bound, const hk_cand_v *r) {
+  hev__vd s = hev__splat(bound->s_per_lhv), cost = hev__splat(bound->cost);
+  hev__vd b_p = s * r->battery_power_W, tol = 1e-12 * (hev__abs(r->fuel_g_per_s) + hev__abs(b_p) + hev__abs(cost));
+  return hev__andnot(r->feasible, hev__gt((r->fuel_g_per_s + b_p) - cost, tol));
+}
+
 /* A series column whose ICE speed is the grid's (its row of the grid's
  * tables, hev__grid_row): a candidate is its gear's traction part (the
  * step's) and its ICE level's row, then the bus and the battery; no plan,
@@ -118,8 +126,6 @@ HOT int series_grid_v(const hev__powertrain *pt, const hev__hybrid_step *hs, con
                       const hev__cost_bound *bound, const hev__cand_soa *out) {
   const hev__grid_row *g = c->grid;
   hev__vd factor = hev__splat(c->fuel_factor);
-  hev__vd s = hev__splat(bound ? bound->s_per_lhv : 0.0), cost = hev__splat(bound ? bound->cost : 0.0);
-  hev__vd cost_abs = hev__abs(cost);
   hev__vm any = hev__false();
   const hev__cand *one = c->n_tractions == 1 ? &hs->trac_cand[c->first_traction] : NULL;
   for (int32_t l = 0; l < c->n_levels; l += LANES) {
@@ -158,10 +164,7 @@ HOT int series_grid_v(const hev__powertrain *pt, const hev__hybrid_step *hs, con
     r.fuel_g_per_s = factor * r.fuel_map_g_per_s; /* ice_put's, without a fuel cut */
     bus_v(pt, hs, &r);
     hev__vm mech_f = r.feasible, mech_p = r.preferred;
-    if (bound) {
-      hev__vd b_p = s * r.battery_power_W, tol = 1e-12 * (hev__abs(r.fuel_g_per_s) + hev__abs(b_p) + cost_abs);
-      r.feasible = hev__andnot(r.feasible, hev__gt((r.fuel_g_per_s + b_p) - cost, tol));
-    }
+    if (bound) r.feasible = beyond_v(bound, &r);
     if (hev__any(r.feasible)) {
       battery_v(pt, hs, &r);
       /* the lanes past the column's end are never read: not counted */
@@ -328,9 +331,6 @@ int LANE_ENTRY(hev__hybrid_replay_column)(const hev__powertrain *pt, const hev__
                                           const hev__cand_soa *out) {
   int32_t n = rec->n_levels;
   hev__vd factor = hev__splat(c->fuel_factor);
-  /* hev__replay_beyond in lanes */
-  hev__vd s = hev__splat(bound ? bound->s_per_lhv : 0.0), cost = hev__splat(bound ? bound->cost : 0.0);
-  hev__vd cost_abs = hev__abs(cost);
   hev__vm any = hev__false();
   for (int32_t l = 0; l < n; l += LANES) {
     const hev__cand_block *blk = &rec->blocks[l / LANES];
@@ -344,10 +344,7 @@ int LANE_ENTRY(hev__hybrid_replay_column)(const hev__powertrain *pt, const hev__
     r.fuel_g_per_s = factor * r.fuel_map_g_per_s;
     r.battery_power_W = hev__load(blk->battery_power_W);
     r.feasible = mech_f;
-    if (bound) {
-      hev__vd b_p = s * r.battery_power_W, tol = 1e-12 * (hev__abs(r.fuel_g_per_s) + hev__abs(b_p) + cost_abs);
-      r.feasible = hev__andnot(mech_f, hev__gt((r.fuel_g_per_s + b_p) - cost, tol));
-    }
+    if (bound) r.feasible = beyond_v(bound, &r);
     if (!hev__any(r.feasible)) { /* the pick reads nothing else of a block with no lane feasible */
       hev__store_flags(out->feasible + l, hev__false());
       hev__store_flags(out->preferred + l, hev__false());
