@@ -184,7 +184,9 @@ HOT int series_grid_v(const hev__powertrain *pt, const hev__hybrid_step *hs, con
  * ring_k - w_pla pla_k (the ICE's speed, by eqs. 5-6), and its cost at least
  * fuel + s (base - a T). A block none of whose candidates can cost less
  * than the bound needs no plan: the bound would leave them all out after
- * it, or they are infeasible. */
+ * it, or they are infeasible. Only without machines at the wheels (P4):
+ * those give the wheels what the final drive lacks without its losses, so
+ * they may take less than need. */
 typedef struct split_floor {
   const hev__grid_row *g;
   hev__vd s, cost, base, a, k_pla, ring_k, mag0, factor, slack;
@@ -234,7 +236,7 @@ HOT int planned_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const h
   lane_block *w = (lane_block *)(((uintptr_t)out->lanes + 63) & ~(uintptr_t)63);
   int32_t nb = (c->n_levels + LANES - 1) / LANES, slots = n_slots_v(sh), n = 0;
   split_floor fl;
-  int floor = sh.kind == HEV__COL_SPLIT && bound && split_floor_at(pt, hs, c, c->grid, bound, &fl);
+  int floor = sh.kind == HEV__COL_SPLIT && sh.n_out == sh.n_p3 && bound && split_floor_at(pt, hs, c, c->grid, bound, &fl);
   /* The blocks planned, w[0 .. n - 1]; a block the floor leaves out gets
    * its flags only (with a bound the column is not recorded, and the
    * optimiser reads nothing else of an infeasible candidate). */

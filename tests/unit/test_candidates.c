@@ -23,8 +23,18 @@
 #include "control/optimiser.h"
 #include "sim/vehicle.h"
 
-static const char *const presets[] = {"parallel-full-suv",        "parallel-mild-hatchback", "parallel-phev-suv",
-                                      "powersplit-full-hatchback", "series-parallel-phev-suv", "series-rex-hatchback"};
+/* The hybrid presets, and variants whose columns take other paths of the
+ * search: a series drive with two generators on its ICE shaft (P0 and P1)
+ * and a P2 machine through a three-speed gearbox besides P3r (a traction
+ * part per gear), a power split with a machine at the wheels (no floor
+ * before the plan). Each variant: up to three KEY=VALUE settings. */
+static const struct {
+  const char *preset, *set[3];
+} presets[] = {{"parallel-full-suv", {NULL}},         {"parallel-mild-hatchback", {NULL}},
+               {"parallel-phev-suv", {NULL}},         {"powersplit-full-hatchback", {NULL}},
+               {"series-parallel-phev-suv", {NULL}},  {"series-rex-hatchback", {NULL}},
+               {"series-rex-hatchback", {"em.p0.rated_power_kW=10", "em.p2.rated_power_kW=60", "gearbox.ratios=[2.5, 1.5, 1.0]"}},
+               {"powersplit-full-hatchback", {"em.p4r.rated_power_kW=30"}}};
 static const double speeds_kmh[] = {0.0, 3.0, 12.0, 35.0, 70.0, 120.0, 165.0};
 static const double powers_kW[] = {-60.0, -8.0, -0.5, 0.0, 2.0, 12.0, 35.0, 80.0, 250.0};
 static const double socs[] = {0.12, 0.5, 0.93};
@@ -36,10 +46,17 @@ typedef struct fixture {
   int32_t cap;
 } fixture;
 
-static void open_preset(fixture *f, const char *name) {
+static void open_preset(fixture *f, const char *name, const char *const set[3]) {
   hev_spec *spec = NULL;
   assert_int_equal(hev_context_create(NULL, &f->ctx), HEV_OK);
   assert_int_equal(hev_spec_from_preset(f->ctx, name, &spec), HEV_OK);
+  for (int i = 0; i < 3 && set[i]; i++) {
+    char key[64];
+    const char *eq = strchr(set[i], '=');
+    assert_non_null(eq);
+    snprintf(key, sizeof key, "%.*s", (int)(eq - set[i]), set[i]);
+    if (hev_spec_set_text(spec, key, eq + 1)) fail_msg("%s: %s", set[i], hev_spec_error(spec));
+  }
   assert_int_equal(hev_vehicle_create(f->ctx, spec, &f->car), HEV_OK);
   hev_spec_destroy(spec);
   f->cap = 0;
@@ -112,7 +129,7 @@ static int32_t check_demand(fixture *f, double v_kmh, double p_kW, double soc, i
 static void search_equals_full_evaluation_in(int32_t lanes) {
   for (size_t p = 0; p < sizeof presets / sizeof presets[0]; p++) {
     fixture f;
-    open_preset(&f, presets[p]);
+    open_preset(&f, presets[p].preset, presets[p].set);
     struct hev_vehicle *v = f.car;
     if (lanes == 1) v->pt.lanes = 1;
     assert_int_equal(v->pt.lanes, lanes);
@@ -171,8 +188,8 @@ static void search_equals_full_evaluation_in(int32_t lanes) {
         }
     /* the demands reach both feasible and infeasible steps */
     assert_true(checked > 1000);
-    printf("  %-26s %ld candidates, %ld in columns known infeasible (%d lanes)\n", presets[p], checked, dead,
-           (int)lanes);
+    printf("  %-26s %-24s %ld candidates, %ld in columns known infeasible (%d lanes)\n", presets[p].preset,
+           presets[p].set[0] ? presets[p].set[0] : "", checked, dead, (int)lanes);
     assert_true(chose > 10);
     close_preset(&f);
   }
