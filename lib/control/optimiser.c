@@ -154,6 +154,8 @@ static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const he
     if (outline && !replay) return 0;
     int dead = replay ? rec->dead : col->dead;
     st->candidates += col->n_levels;
+    /* a column none of whose candidates can win (not one being recorded) */
+    if (bound && !rec && hev__hybrid_column_beyond(pt, hs, col, bound)) continue;
     if (dead) { /* every candidate infeasible (a machine beyond its speed limit): nothing to cost or offer */
       if (rec && !replay) hev__memo_keep(memo, ms, c, col->n_levels, 1, ws);
       continue;

@@ -514,6 +514,44 @@ static int build_user_map(hev__ice *ice, const hev__ice_params *p, hev__err *err
   return HEV_OK;
 }
 
+/* Each row's lower convex hull over its torque nodes (Andrew's monotone
+ * chain; the nodes are uniform in T, so j serves as the abscissa). */
+static void build_hulls(hev__ice *ice) {
+  int32_t nt = ice->n_torque;
+  for (int32_t i = 0; i < ice->n_speed; i++) {
+    const double *f = ice->fuel_g_per_s + (size_t)i * (size_t)nt;
+    int32_t *h = ice->hull + (size_t)i * (size_t)(nt + 1) + 1, k = 0;
+    for (int32_t j = 0; j < nt; j++) {
+      /* drop the last vertex while it is not below the chord to j */
+      while (k >= 2 && (double)(h[k - 1] - h[k - 2]) * (f[j] - f[h[k - 2]]) -
+                               (f[h[k - 1]] - f[h[k - 2]]) * (double)(j - h[k - 2]) <= 0.0)
+        k--;
+      h[k++] = j;
+    }
+    h[-1] = k;
+  }
+}
+
+double hev__ice_row_floor(const hev__ice *ice, int32_t i, double m) {
+  const double *f = ice->fuel_g_per_s + (size_t)i * (size_t)ice->n_torque;
+  const int32_t *h = ice->hull + (size_t)i * (size_t)(ice->n_torque + 1) + 1;
+  int32_t n = h[-1], lo = 0, hi = n - 1;
+  double t0 = ice->torque0_Nm, dt = ice->dtorque_Nm;
+#define PHI(v) (f[h[v]] - m * (t0 + h[v] * dt))
+  while (lo < hi) { /* convex along the hull: the first vertex not above the next */
+    int32_t mid = (lo + hi) / 2;
+    if (PHI(mid) <= PHI(mid + 1))
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  double best = PHI(lo); /* and its neighbours, against rounding */
+  if (lo > 0 && PHI(lo - 1) < best) best = PHI(lo - 1);
+  if (lo + 1 < n && PHI(lo + 1) < best) best = PHI(lo + 1);
+#undef PHI
+  return best;
+}
+
 int hev__ice_build(hev__ice *ice, const hev__ice_params *p, const hev__alloc *a, hev__err *err) {
   if (!ice) return hev__fail(err, HEV_ERR_ARG, "ice: NULL engine");
   memset(ice, 0, sizeof *ice);
@@ -549,11 +587,13 @@ int hev__ice_build(hev__ice *ice, const hev__ice_params *p, const hev__alloc *a,
   ice->n_torque = N_TORQUE;
 
   size_t ns = (size_t)ice->n_speed, nt = (size_t)ice->n_torque;
-  double *block = hev__calloc(a, ns * (nt + 2), sizeof *block);
+  /* the doubles, then the hulls' int32 (two to a double) */
+  double *block = hev__calloc(a, ns * (nt + 2) + (ns * (nt + 1) + 1) / 2, sizeof *block);
   if (!block) return hev__fail(err, HEV_ERR_NOMEM, "ice: out of memory for the engine maps");
   ice->full_load_Nm = block; /* one allocation: full_load_Nm owns the block */
   ice->drag_Nm = block + ns;
   ice->fuel_g_per_s = block + 2 * ns;
+  ice->hull = (int32_t *)(void *)(block + ns * (nt + 2));
 
   /* Full-load curve. */
   if (ice->user_full_load) {
@@ -593,6 +633,7 @@ int hev__ice_build(hev__ice *ice, const hev__ice_params *p, const hev__alloc *a,
 
   if ((st = ice->user_map ? build_user_map(ice, p, err) : build_default_map(ice, p, err))) goto fail;
   ice->peak_efficiency = grid_peak(ice, 1);
+  build_hulls(ice);
   return HEV_OK;
 
 fail:
@@ -645,6 +686,7 @@ static inline void row_at(const hev__ice *ice, double w_radps, hev__ice_row *row
   int32_t i = speed_cell(ice, w_radps, &a);
   row->lo = ice->fuel_g_per_s + (size_t)i * (size_t)ice->n_torque;
   row->hi = row->lo + ice->n_torque;
+  row->i = i;
   row->a = a;
   row->drag_Nm = ice->drag_Nm[i] + a * (ice->drag_Nm[i + 1] - ice->drag_Nm[i]);
   row->fuel_lo_g_per_s = row->lo[0] + a * (row->hi[0] - row->lo[0]);

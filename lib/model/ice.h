@@ -53,6 +53,9 @@ typedef struct hev__ice {
   double *full_load_Nm;   /* n_speed: maximum brake torque */
   double *drag_Nm;        /* n_speed: closed-throttle torque (<= 0), fuel cut off */
   double *fuel_g_per_s;   /* n_speed * n_torque, row i = speed i */
+  /* row i's lower convex hull over the torque nodes, (T_j, fuel) by j:
+   * hull[i * (n_torque + 1)] vertices, their j after it (hev__ice_row_floor) */
+  int32_t *hull;
   /* Added fields (docs/model/ice.md section 6). */
   int32_t family;         /* enum hev__ice_family of the parameters */
   int32_t user_map;       /* 1 if the fuel map came from the parameters */
@@ -96,12 +99,21 @@ double hev__ice_fuel_rate(const hev__ice *ice, double w_radps, double T_Nm);
  * gives exactly hev__ice_fuel_rate(ice, w, T[k]). */
 typedef struct hev__ice_row {
   const double *lo, *hi;  /* grid rows either side of w */
+  int32_t i;              /* lo's row index */
   double a;               /* weight of hi, 0..1 */
   double drag_Nm;         /* hev__ice_drag_torque(ice, w) */
   double fuel_lo_g_per_s; /* fuel at torque0_Nm, start of the Willans segment */
   double willans_span_Nm; /* torque0_Nm - drag_Nm (>= 0) */
 } hev__ice_row;
 void hev__ice_row_at(const hev__ice *ice, double w_radps, hev__ice_row *row);
+/* min over row i's torque nodes j of fuel[i][j] - m T_j, from its lower
+ * convex hull (a linear function's least over points is at a hull vertex):
+ * a few evaluations where the nodes are many. Rounding may leave it above
+ * the least by a few units of the last place of its terms. The least of
+ * the fuel less m times the torque over every torque of the map's range
+ * [torque0, top] of that row is the same (the row is linear between
+ * nodes). */
+double hev__ice_row_floor(const hev__ice *ice, int32_t i, double m);
 /* Above torque0: bilinear on the grid (linear extension above the top,
  * up to HEV__ICE_EXTRAPOLATION_SPANS map heights); between the drag torque
  * and torque0: the Willans line from 0 g/s at the drag torque to the map at

@@ -666,6 +666,37 @@ void hev__hybrid_eval_replay(const hev__powertrain *pt, const hev__hybrid_step *
   battery_1(pt, hs, &r, op);
 }
 
+int hev__hybrid_column_beyond(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                              const hev__cost_bound *bound) {
+  static const int32_t downstream[] = {HEV_EM_P3F, HEV_EM_P3R, HEV_EM_P4F, HEV_EM_P4R};
+  double s = bound ? bound->s_per_lhv : -1.0, factor = c->fuel_factor;
+  if (c->kind != HEV__COL_PARALLEL || c->slip || c->gear < 1 || !(s >= 0.0) || !isfinite(bound->cost) ||
+      !(factor > 0.0 && factor < INFINITY))
+    return 0;
+  const hev__availability *av = &pt->avail[c->mode];
+  for (int k = 0; k < 4; k++)
+    if (av->j_prop[downstream[k]]) return 0;
+  const hev__ice *ice = &pt->ice;
+  hev__ice_row row = c->row;
+  if (c->outline) hev__ice_row_at(ice, c->w_ice, &row); /* an outline has no ICE row */
+  double w = c->w_ice, lambda = s * w, m = lambda / factor;
+  /* fuel - s/LHV w T over the map's torques: the two rows' hulls mixed as
+   * the row mixes them (the least of a sum is at least the sum of the
+   * leasts), and below torque0 the Willans line, whose least over [0,
+   * torque0] is at an end (torque0's value is the map's at node 0) */
+  double least = factor * ((1.0 - row.a) * hev__ice_row_floor(ice, row.i, m) + row.a * hev__ice_row_floor(ice, row.i + 1, m));
+  if (ice->torque0_Nm > 0.0) {
+    double f0 = row.drag_Nm < 0.0 ? row.fuel_lo_g_per_s * (0.0 - row.drag_Nm) / row.willans_span_Nm : 0.0;
+    if (factor * f0 < least) least = factor * f0;
+  }
+  double fixed = hs->dcdc_hv_W + pt->eps.hv_aux_W, p_gb = hs->p_gb_in_W[c->gear - 1];
+  double top = ice->torque0_Nm + (ice->n_torque - 1) * ice->dtorque_Nm;
+  double f_top = row.lo[ice->n_torque - 1] > row.hi[ice->n_torque - 1] ? row.lo[ice->n_torque - 1] : row.hi[ice->n_torque - 1];
+  double slack = s * 2e-6 / (pt->fd.efficiency * pt->gb.efficiency); /* output_side's 1e-6 W at the wheels */
+  double tol = 1e-12 * (fabs(bound->cost) + factor * f_top + lambda * fabs(top) + s * (fabs(fixed) + fabs(p_gb))) + slack;
+  return (least + s * (fixed + p_gb)) - bound->cost > tol;
+}
+
 int32_t hev__hybrid_lanes_available(void) {
 #if HEVSIM_HAVE_AVX2
   if (__builtin_cpu_supports("avx2")) return 4;

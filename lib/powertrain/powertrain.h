@@ -329,6 +329,18 @@ int hev__hybrid_replay_column_avx2(const hev__powertrain *pt, const hev__hybrid_
  * preferred, gear, fuel, ICE, battery and chemical powers). */
 void hev__hybrid_replay_level(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
                               const hev__cand_record *rec, int32_t level, hev__cand *out);
+/* 1 if no candidate of column c (laid out in full or in outline) can cost
+ * less than the bound: a floor for the whole column, before its
+ * candidates. A parallel column in gear without a slipping clutch and
+ * without machines downstream of the gearbox: a feasible candidate's
+ * machines give the gearbox input what the ICE leaves of its demand
+ * (p_gb_in, to output_side's 1e-6 W through the driveline), so with
+ * lossless machines its terminal power is at least fixed + p_gb_in - P_ICE,
+ * and its cost at least the least over the ICE's torques of fuel - s/LHV
+ * P_ICE, plus s/LHV (fixed + p_gb_in): the map row's hulls bound that
+ * (hev__ice_row_floor). 0 for any other column. */
+int hev__hybrid_column_beyond(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                              const hev__cost_bound *bound);
 /* 1 if the bound leaves out a candidate of fuel rate fuel (the cold-start
  * factor's) and terminal power p (bound NULL: never). */
 static inline int hev__replay_beyond(const hev__cost_bound *bound, double fuel, double p) {

@@ -36,9 +36,12 @@ static void same_ice(const hev__ice *a, const hev__ice *b, const char *what) {
   memcpy(&x, a, sizeof x);
   memcpy(&y, b, sizeof y);
   x.full_load_Nm = x.drag_Nm = x.fuel_g_per_s = y.full_load_Nm = y.drag_Nm = y.fuel_g_per_s = NULL;
+  x.hull = y.hull = NULL;
   if (memcmp(&x, &y, sizeof x) != 0) fail_msg("%s: the ICE's fields differ", what);
   size_t n = (size_t)a->n_speed * ((size_t)a->n_torque + 2);
   if (memcmp(a->full_load_Nm, b->full_load_Nm, n * sizeof(double)) != 0) fail_msg("%s: the ICE's tables differ", what);
+  size_t nh = (size_t)a->n_speed * ((size_t)a->n_torque + 1);
+  if (memcmp(a->hull, b->hull, nh * sizeof(int32_t)) != 0) fail_msg("%s: the ICE's hulls differ", what);
 }
 
 static void same_em(const hev__em *a, const hev__em *b, const char *what, int p) {

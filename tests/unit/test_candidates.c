@@ -44,6 +44,7 @@ typedef struct fixture {
   hev_vehicle *car;
   hev__op *ops; /* every candidate of one step, fully evaluated */
   int32_t cap;
+  long floored; /* parallel columns whose floor was checked */
 } fixture;
 
 static void open_preset(fixture *f, const char *name, const char *const set[3]) {
@@ -61,6 +62,7 @@ static void open_preset(fixture *f, const char *name, const char *const set[3]) 
   hev_spec_destroy(spec);
   f->cap = 0;
   f->ops = NULL;
+  f->floored = 0;
 }
 
 static void close_preset(fixture *f) {
@@ -85,6 +87,7 @@ static int32_t check_demand(fixture *f, double v_kmh, double p_kW, double soc, i
     const hev__column *col = &v->cols[c];
     assert_true(col->n_levels >= 1 && col->n_levels <= hev__hybrid_max_levels(pt));
     hev__hybrid_eval_column(pt, v->hstep, col, NULL, &v->cand);
+    double least = INFINITY, s_per_lhv = 2.5 / pt->ice.lhv_J_per_g; /* the column's cheapest feasible candidate */
     for (int32_t l = 0; l < col->n_levels; l++) {
       if (all >= f->cap) {
         f->cap = f->cap ? 2 * f->cap : 4096;
@@ -113,11 +116,20 @@ static int32_t check_demand(fixture *f, double v_kmh, double p_kW, double soc, i
                  op->ice_on, col->ice_on);
       /* the full evaluation is self-consistent: a NaN never passes as feasible */
       if (op->feasible) assert_true(isfinite(op->fuel_g_per_s) && isfinite(op->battery_chem_W));
+      if (op->feasible && op->fuel_g_per_s + s_per_lhv * op->battery_chem_W < least)
+        least = op->fuel_g_per_s + s_per_lhv * op->battery_chem_W;
       /* in traction no feasible candidate wastes power in the brakes */
       if (op->feasible && p_kW >= 0.0 && op->brake_power_W > 1e-6)
         fail_msg("%.1f km/h %.1f kW: a feasible traction candidate brakes %.3g W (column %d, level %d)", v_kmh, p_kW,
                  op->brake_power_W, (int)c, (int)l);
     }
+    /* the column's floor is one: at its cheapest candidate's cost, the
+     * column is never said to be beyond the bound */
+    hev__cost_bound at_least = {s_per_lhv, least};
+    if (isfinite(least) && hev__hybrid_column_beyond(pt, v->hstep, col, &at_least))
+      fail_msg("%.1f km/h %.1f kW SoC %.2f column %d (kind %d): floored beyond its cheapest candidate (%.17g g/s)", v_kmh,
+               p_kW, soc, (int)c, (int)col->kind, least);
+    f->floored += isfinite(least) && col->kind == HEV__COL_PARALLEL;
   }
   *n_all = all;
   *n_dead += dead_infeasible;
@@ -127,6 +139,7 @@ static int32_t check_demand(fixture *f, double v_kmh, double p_kW, double soc, i
 /* lanes: the search's lanes (the processor's, hev__hybrid_lanes_available,
  * or 1: the scalar search every build has). */
 static void search_equals_full_evaluation_in(int32_t lanes) {
+  long floored = 0;
   for (size_t p = 0; p < sizeof presets / sizeof presets[0]; p++) {
     fixture f;
     open_preset(&f, presets[p].preset, presets[p].set);
@@ -188,11 +201,13 @@ static void search_equals_full_evaluation_in(int32_t lanes) {
         }
     /* the demands reach both feasible and infeasible steps */
     assert_true(checked > 1000);
-    printf("  %-26s %-24s %ld candidates, %ld in columns known infeasible (%d lanes)\n", presets[p].preset,
-           presets[p].set[0] ? presets[p].set[0] : "", checked, dead, (int)lanes);
+    printf("  %-26s %-24s %ld candidates, %ld in columns known infeasible, %ld columns' floors checked (%d lanes)\n",
+           presets[p].preset, presets[p].set[0] ? presets[p].set[0] : "", checked, dead, f.floored, (int)lanes);
+    floored += f.floored;
     assert_true(chose > 10);
     close_preset(&f);
   }
+  assert_true(floored > 100); /* the parallel hybrids' columns */
 }
 
 static void search_equals_full_evaluation(void **state) {

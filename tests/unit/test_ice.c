@@ -79,6 +79,35 @@ static void test_peak_equals_parameter(void **state) {
   }
 }
 
+/* hev__ice_row_floor against every node, for each family's rows and
+ * slopes from 0 to beyond the map's steepest: the hull's least is the
+ * nodes' least (to a few units of the last place). */
+static void test_row_floor_is_the_least(void **state) {
+  (void)state;
+  for (size_t f = 0; f < 3; f++) {
+    hev__ice_params p = engine(k_families[f]);
+    hev__ice ice;
+    build_ok(&ice, &p);
+    double steep = 0.0;
+    for (int32_t i = 0; i < ice.n_speed; i++)
+      steep = fmax(steep, (node_F(&ice, i, ice.n_torque - 1) - node_F(&ice, i, 0)) /
+                             (node_T(&ice, ice.n_torque - 1) - node_T(&ice, 0)));
+    for (int32_t i = 0; i < ice.n_speed; i++)
+      for (int k = 0; k <= 40; k++) {
+        double m = 3.0 * steep * k / 40.0, least = INFINITY, scale = 0.0;
+        for (int32_t j = 0; j < ice.n_torque; j++) {
+          least = fmin(least, node_F(&ice, i, j) - m * node_T(&ice, j));
+          scale = fmax(scale, node_F(&ice, i, j) + fabs(m * node_T(&ice, j)));
+        }
+        double got = hev__ice_row_floor(&ice, i, m);
+        if (!(fabs(got - least) <= 1e-14 * scale))
+          fail_msg("family %d row %d m %g: floor %.17g, least of the nodes %.17g", (int)k_families[f], (int)i, m, got,
+                   least);
+      }
+    release(&ice);
+  }
+}
+
 /* The shipped maps peak at 0.29..0.42 by themselves (lib/data/engines/
  * README.md); the built map must follow only the parameter: 0.25 and 0.55
  * are reached exactly, and the map scales as 1 / eta_pk node by node. */
@@ -534,6 +563,7 @@ int main(void) {
       cmocka_unit_test(test_validation_user_map),
       cmocka_unit_test(test_validation_full_load),
       cmocka_unit_test(test_free_releases_everything),
+      cmocka_unit_test(test_row_floor_is_the_least),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
