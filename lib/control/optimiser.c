@@ -107,12 +107,14 @@ static int seed_bound(const hev__powertrain *pt, const hev__hybrid_step *hs, con
 /* In a full layout, the candidate at prev (the last step's choice: its
  * column and level, if this step has them), evaluated, if it is in the
  * first pass: the same bound as seed_bound's. */
-static int seed_eval(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols, int32_t n_cols,
+static int seed_eval(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column *cols, int32_t n_cols,
                      const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
                      const hev__choice *prev, hev__cost_bound *bound) {
   if (!(s_per_lhv >= 0.0) || !prev || prev->col < 0 || prev->col >= n_cols) return 0;
-  const hev__column *col = &cols[prev->col];
-  if (prev->level < 0 || prev->level >= col->n_levels || col->dead || col->outline) return 0;
+  hev__column *col = &cols[prev->col];
+  if (prev->level < 0 || prev->level >= col->n_levels) return 0;
+  hev__hybrid_deepen(pt, hs, col); /* laid out in outline: made full */
+  if (col->dead) return 0;
   hev__pick_rule rule = rule_of(col, sup, ice, s_per_lhv);
   hev__op op;
   hev__hybrid_eval(pt, hs, col, prev->level, &op); /* the bits the column's evaluation gives it */
@@ -133,7 +135,7 @@ static int seed_eval(const hev__powertrain *pt, const hev__hybrid_step *hs, cons
  * out in full and searches again). bounded: a column is costed or replayed
  * with a bound (hev__cost_bound): the seed's cost (NULL: none), then the
  * first pass's best so far. Returns 1. */
-static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols, int32_t n_cols,
+static int sweep(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column *cols, int32_t n_cols,
                  const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
                  const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms, int outline, int want,
                  int bounded, const hev__cost_bound *seed, pick p[3], hev__search_stats *st) {
@@ -145,17 +147,19 @@ static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const he
   bounded = bounded && s_per_lhv >= 0.0;
   for (int32_t c = 0; c < n_cols; c++) {
     if (bounded && p[0].col >= 0 && !(p[0].cost >= b.cost)) b.cost = p[0].cost, bound = &b;
-    const hev__column *col = &cols[c];
+    hev__column *col = &cols[c];
     int admitted_class = col->ice_on ? ice->allow_ice_on : ice->allow_ice_off;
     if ((admitted_class != 0) != want) continue;
     const hev__cand_record *rec = ms ? &ms->cols[c] : NULL;
     /* fuel_factor * 0 = 0 where the fuel is cut only for a finite factor > 0 */
     int replay = rec && rec->n_levels == col->n_levels && col->fuel_factor > 0.0 && col->fuel_factor < INFINITY;
     if (outline && !replay) return 0;
-    int dead = replay ? rec->dead : col->dead;
     st->candidates += col->n_levels;
-    /* a column none of whose candidates can win (not one being recorded) */
+    /* a column none of whose candidates can win (not one being recorded):
+     * not costed, nor laid out in full */
     if (bound && !rec && hev__hybrid_column_beyond(pt, hs, col, bound)) continue;
+    if (!replay) hev__hybrid_deepen(pt, hs, col); /* costed: in full, if laid out in outline */
+    int dead = replay ? rec->dead : col->dead;
     if (dead) { /* every candidate infeasible (a machine beyond its speed limit): nothing to cost or offer */
       if (rec && !replay) hev__memo_keep(memo, ms, c, col->n_levels, 1, ws);
       continue;
@@ -213,7 +217,7 @@ static int sweep(const hev__powertrain *pt, const hev__hybrid_step *hs, const he
   return 1;
 }
 
-int hev__optimise_choose(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols,
+int hev__optimise_choose(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column *cols,
                          int32_t n_cols, const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
                          const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms, int outline, int bounded,
                          const hev__choice *prev, hev__choice *choice, hev__search_stats *stats) {
@@ -256,7 +260,7 @@ int hev__optimise_choose(const hev__powertrain *pt, const hev__hybrid_step *hs, 
   return 0;
 }
 
-int hev__optimise_columns(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols,
+int hev__optimise_columns(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column *cols,
                           int32_t n_cols, const hev__sup_decision *sup, const hev__ice_decision *ice,
                           double s_per_lhv, const hev__cand_soa *ws, hev__memo *memo, hev__memo_step *ms,
                           int bounded, const hev__choice *prev, hev__op *best, hev__search_stats *stats) {

@@ -50,11 +50,11 @@ typedef struct hev__choice {
  * choice, but stats->feasible then counts only the candidates costed (for
  * a run whose steps' counts nobody reads); without outline, the candidate
  * at prev (NULL: none; the last step's choice), evaluated first, does. */
-int hev__optimise_choose(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols,
+int hev__optimise_choose(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column *cols,
                          int32_t n_cols, const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
                          const hev__cand_soa *ws, struct hev__memo *memo, struct hev__memo_step *ms, int outline,
                          int bounded, const hev__choice *prev, hev__choice *choice, hev__search_stats *stats);
-int hev__optimise_columns(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols,
+int hev__optimise_columns(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column *cols,
                           int32_t n_cols, const hev__sup_decision *sup, const hev__ice_decision *ice,
                           double s_per_lhv, const hev__cand_soa *ws, struct hev__memo *memo,
                           struct hev__memo_step *ms, int bounded, const struct hev__choice *prev, hev__op *best,

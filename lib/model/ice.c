@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "core/hull.h"
 #include "data/grid.h"
 
 #define PI 3.14159265358979323846
@@ -514,42 +515,19 @@ static int build_user_map(hev__ice *ice, const hev__ice_params *p, hev__err *err
   return HEV_OK;
 }
 
-/* Each row's lower convex hull over its torque nodes (Andrew's monotone
- * chain; the nodes are uniform in T, so j serves as the abscissa). */
+/* Each row's lower convex hull over the torque nodes (ice->torque_nodes). */
 static void build_hulls(hev__ice *ice) {
   int32_t nt = ice->n_torque;
+  for (int32_t j = 0; j < nt; j++) ice->torque_nodes[j] = ice->torque0_Nm + j * ice->dtorque_Nm;
   for (int32_t i = 0; i < ice->n_speed; i++) {
-    const double *f = ice->fuel_g_per_s + (size_t)i * (size_t)nt;
-    int32_t *h = ice->hull + (size_t)i * (size_t)(nt + 1) + 1, k = 0;
-    for (int32_t j = 0; j < nt; j++) {
-      /* drop the last vertex while it is not below the chord to j */
-      while (k >= 2 && (double)(h[k - 1] - h[k - 2]) * (f[j] - f[h[k - 2]]) -
-                               (f[h[k - 1]] - f[h[k - 2]]) * (double)(j - h[k - 2]) <= 0.0)
-        k--;
-      h[k++] = j;
-    }
-    h[-1] = k;
+    int32_t *h = ice->hull + (size_t)i * (size_t)(nt + 1);
+    h[0] = hev__lower_hull(ice->torque_nodes, ice->fuel_g_per_s + (size_t)i * (size_t)nt, nt, h + 1);
   }
 }
 
 double hev__ice_row_floor(const hev__ice *ice, int32_t i, double m) {
-  const double *f = ice->fuel_g_per_s + (size_t)i * (size_t)ice->n_torque;
-  const int32_t *h = ice->hull + (size_t)i * (size_t)(ice->n_torque + 1) + 1;
-  int32_t n = h[-1], lo = 0, hi = n - 1;
-  double t0 = ice->torque0_Nm, dt = ice->dtorque_Nm;
-#define PHI(v) (f[h[v]] - m * (t0 + h[v] * dt))
-  while (lo < hi) { /* convex along the hull: the first vertex not above the next */
-    int32_t mid = (lo + hi) / 2;
-    if (PHI(mid) <= PHI(mid + 1))
-      hi = mid;
-    else
-      lo = mid + 1;
-  }
-  double best = PHI(lo); /* and its neighbours, against rounding */
-  if (lo > 0 && PHI(lo - 1) < best) best = PHI(lo - 1);
-  if (lo + 1 < n && PHI(lo + 1) < best) best = PHI(lo + 1);
-#undef PHI
-  return best;
+  const int32_t *h = ice->hull + (size_t)i * (size_t)(ice->n_torque + 1);
+  return hev__hull_least(ice->torque_nodes, ice->fuel_g_per_s + (size_t)i * (size_t)ice->n_torque, h + 1, h[0], m);
 }
 
 int hev__ice_build(hev__ice *ice, const hev__ice_params *p, const hev__alloc *a, hev__err *err) {
@@ -587,13 +565,14 @@ int hev__ice_build(hev__ice *ice, const hev__ice_params *p, const hev__alloc *a,
   ice->n_torque = N_TORQUE;
 
   size_t ns = (size_t)ice->n_speed, nt = (size_t)ice->n_torque;
-  /* the doubles, then the hulls' int32 (two to a double) */
-  double *block = hev__calloc(a, ns * (nt + 2) + (ns * (nt + 1) + 1) / 2, sizeof *block);
+  /* the doubles (the torque nodes last), then the hulls' int32 (two to a double) */
+  double *block = hev__calloc(a, ns * (nt + 2) + nt + (ns * (nt + 1) + 1) / 2, sizeof *block);
   if (!block) return hev__fail(err, HEV_ERR_NOMEM, "ice: out of memory for the engine maps");
   ice->full_load_Nm = block; /* one allocation: full_load_Nm owns the block */
   ice->drag_Nm = block + ns;
   ice->fuel_g_per_s = block + 2 * ns;
-  ice->hull = (int32_t *)(void *)(block + ns * (nt + 2));
+  ice->torque_nodes = block + ns * (nt + 2);
+  ice->hull = (int32_t *)(void *)(block + ns * (nt + 2) + nt);
 
   /* Full-load curve. */
   if (ice->user_full_load) {

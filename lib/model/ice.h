@@ -53,8 +53,9 @@ typedef struct hev__ice {
   double *full_load_Nm;   /* n_speed: maximum brake torque */
   double *drag_Nm;        /* n_speed: closed-throttle torque (<= 0), fuel cut off */
   double *fuel_g_per_s;   /* n_speed * n_torque, row i = speed i */
-  /* row i's lower convex hull over the torque nodes, (T_j, fuel) by j:
+  /* row i's lower convex hull over the torque nodes T_j (torque_nodes):
    * hull[i * (n_torque + 1)] vertices, their j after it (hev__ice_row_floor) */
+  double *torque_nodes;
   int32_t *hull;
   /* Added fields (docs/model/ice.md section 6). */
   int32_t family;         /* enum hev__ice_family of the parameters */

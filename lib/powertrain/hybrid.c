@@ -21,6 +21,8 @@
 
 #include "powertrain/powertrain.h"
 
+#include "core/hull.h"
+
 #define TOL 1e-9
 
 int32_t hev__hybrid_max_levels(const hev__powertrain *pt) {
@@ -285,10 +287,11 @@ static int grid_has(const hev__powertrain *pt, int32_t split) {
   return pt->hybrid && hev__layout_has_mode(&pt->layout, split ? HEV__PM_SPLIT : HEV__PM_SERIES);
 }
 
-/* doubles of one mode's tables (mech's int32 two to a double) */
+/* doubles of one mode's tables (int32 two to a double: series' mech, the
+ * split's hulls, a row's stride each) */
 static size_t grid_doubles(const hev__powertrain *pt, int32_t split) {
   size_t n = (size_t)pt->n_ice_speed * (size_t)grid_stride(pt); /* even: the stride is */
-  return grid_has(pt, split) ? (split ? 2 * n : 4 * n + n / 2) : 0;
+  return grid_has(pt, split) ? (split ? 2 * n + n / 2 : 4 * n + n / 2) : 0;
 }
 
 static size_t grid_rows(const hev__powertrain *pt) {
@@ -327,7 +330,7 @@ void hev__hybrid_grid_fill(hev__powertrain *pt, void *mem) {
     pt->grid[split] = row;
     size_t n = (size_t)pt->n_ice_speed * (size_t)S;
     double *fuel = t, *t_ice = t + n, *p_ice = t + n, *el0 = t + 2 * n, *el1 = t + 3 * n;
-    int32_t *mech = (int32_t *)(void *)(t + 4 * n);
+    int32_t *mech = (int32_t *)(void *)(t + 4 * n), *hull = (int32_t *)(void *)(t + 2 * n);
     t += grid_doubles(pt, split);
     for (int32_t i = 0; i < pt->n_ice_speed; i++, row++) {
       size_t at = (size_t)i * (size_t)S;
@@ -339,6 +342,7 @@ void hev__hybrid_grid_fill(hev__powertrain *pt, void *mem) {
       row->fuel = fuel + at;
       if (split) {
         row->t_ice = t_ice + at;
+        row->hull = hull + at;
       } else {
         row->p_ice = p_ice + at;
         row->gen_el[0] = el0 + at;
@@ -381,6 +385,8 @@ void hev__hybrid_grid_fill(hev__powertrain *pt, void *mem) {
         el1[at + k] = el[1];
         mech[at + k] = (r.feasible != 0) | (r.preferred != 0) << 1;
       }
+      if (split) /* over the column's levels (its candidates), for hev__hybrid_column_beyond */
+        row->n_hull = hev__lower_hull(t_ice + at, fuel + at, pt->n_ice_power, hull + at);
     }
   }
 }
@@ -666,14 +672,37 @@ void hev__hybrid_eval_replay(const hev__powertrain *pt, const hev__hybrid_step *
   battery_1(pt, hs, &r, op);
 }
 
+void hev__hybrid_deepen(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column *c) {
+  if (c->outline) deepen(pt, hs, c);
+}
+
+/* A power split's floor over the column's levels: the grid row's hull of
+ * (T_ICE, fuel) at the slope s/LHV a / factor (split_floor in
+ * column_lanes.h, for the whole column). */
+static int split_beyond(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                        const hev__cost_bound *bound) {
+  const hev__grid_row *g = grid_row(pt, 1, c->grid_speed);
+  if (!g || g->n_hull < 1) return 0;
+  double s = bound->s_per_lhv, factor = c->fuel_factor, w_pla, pla_k, ring_k;
+  hev__split_factors(pt, c->w_ice, hs->w_fd, &w_pla, &pla_k, &ring_k);
+  double k_pla = w_pla * pla_k, a = ring_k - k_pla;
+  double least = factor * hev__hull_least(g->t_ice, g->fuel, g->hull, g->n_hull, s * a / factor);
+  double fixed = hs->dcdc_hv_W + pt->eps.hv_aux_W, t_top = g->t_ice[pt->n_ice_power - 1];
+  double mag = factor * g->fuel[pt->n_ice_power - 1] + s * (fabs(fixed) + fabs(hs->p_fd_in_W) +
+                                                           (fabs(k_pla) + fabs(ring_k) + fabs(a)) * fabs(t_top));
+  double tol = 1e-12 * (fabs(bound->cost) + mag) + s * 2e-6 / pt->fd.efficiency;
+  return (least + s * (fixed + hs->p_fd_in_W)) - bound->cost > tol;
+}
+
 int hev__hybrid_column_beyond(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
                               const hev__cost_bound *bound) {
   static const int32_t downstream[] = {HEV_EM_P3F, HEV_EM_P3R, HEV_EM_P4F, HEV_EM_P4R};
   double s = bound ? bound->s_per_lhv : -1.0, factor = c->fuel_factor;
-  if (c->kind != HEV__COL_PARALLEL || c->slip || c->gear < 1 || !(s >= 0.0) || !isfinite(bound->cost) ||
-      !(factor > 0.0 && factor < INFINITY))
-    return 0;
+  if (!(s >= 0.0) || !isfinite(bound->cost) || !(factor > 0.0 && factor < INFINITY)) return 0;
   const hev__availability *av = &pt->avail[c->mode];
+  if (c->kind == HEV__COL_SPLIT) /* without machines at the wheels (split_floor) */
+    return !av->j_prop[HEV_EM_P4F] && !av->j_prop[HEV_EM_P4R] && split_beyond(pt, hs, c, bound);
+  if (c->kind != HEV__COL_PARALLEL || c->slip || c->gear < 1) return 0;
   for (int k = 0; k < 4; k++)
     if (av->j_prop[downstream[k]]) return 0;
   const hev__ice *ice = &pt->ice;

@@ -241,6 +241,8 @@ typedef struct hev__grid_row {
   const double *p_ice;     /* series: the ICE's power */
   const double *gen_el[2]; /* series: each generator's electric power (eq. 1), slot by slot */
   const int32_t *mech;     /* series: bit 0 feasible as far as the ICE and generators decide, bit 1 within the torque reserve */
+  const int32_t *hull;     /* split: the lower convex hull of (t_ice, fuel) over the levels, n_hull vertices */
+  int32_t n_hull;
 } hev__grid_row;
 
 /* A split column's planetary factors at ICE speed w_ice and final-drive
@@ -338,7 +340,9 @@ void hev__hybrid_replay_level(const hev__powertrain *pt, const hev__hybrid_step 
  * lossless machines its terminal power is at least fixed + p_gb_in - P_ICE,
  * and its cost at least the least over the ICE's torques of fuel - s/LHV
  * P_ICE, plus s/LHV (fixed + p_gb_in): the map row's hulls bound that
- * (hev__ice_row_floor). 0 for any other column. */
+ * (hev__ice_row_floor). A power split's column without machines at the
+ * wheels: the floor of column_lanes.h's split_floor over its levels, from
+ * its grid row's hull. 0 for any other column. */
 int hev__hybrid_column_beyond(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
                               const hev__cost_bound *bound);
 /* 1 if the bound leaves out a candidate of fuel rate fuel (the cold-start
@@ -373,6 +377,9 @@ int32_t hev__hybrid_columns(const hev__powertrain *pt, const hev__demand *d, dou
 #define HEV__LAYOUT_OUTLINE (-2)
 int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, double soc, double dt_s,
                                double ice_fuel_factor, hev__hybrid_step *hs, hev__column *cols, int32_t deep);
+/* Column c of a step laid out in outline (hev__hybrid_columns_at) made
+ * full, as HEV__LAYOUT_FULL would have made it; nothing if it is full. */
+void hev__hybrid_deepen(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column *c);
 /* Candidate `level` (0 .. n_levels - 1) of column c, in full: machine
  * operating points (eqs. 1-6), the bus balance (eq. 7) and the battery's
  * answer (eqs. A7-A12). Infeasible candidates have feasible = 0. */

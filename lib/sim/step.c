@@ -225,15 +225,18 @@ static int choose(struct hev_vehicle *v, const hev__demand *d, const hev__sup_de
       out->admitted = ch.admitted;
     }
   }
-  if (found < 0) { /* the columns in full; in a search, those not recorded yet are recorded */
+  if (found < 0) { /* the columns costed in full; in a search, those not recorded yet are recorded */
     stats.candidates = stats.feasible = stats.replayed = 0;
-    int32_t n = hev__hybrid_columns(pt, d, soc, dt, cold, v->hstep, v->cols);
+    /* in outline: the search makes full the columns it costs (a column its
+     * bound leaves out is not laid out in full) */
+    int32_t n = hev__hybrid_columns_at(pt, d, soc, dt, cold, v->hstep, v->cols, HEV__LAYOUT_OUTLINE);
     hev__memo_step *ms = memo ? hev__memo_step_at(v->memo, v->memo_step, d, v->hstep->dcdc_hv_W, n) : NULL;
     hev__choice ch;
     found = hev__optimise_choose(pt, v->hstep, v->cols, n, sd, id, s_per_lhv, &v->cand, v->memo, ms, 0,
                                  v->memo_bounded, &v->last_choice, &ch, &stats);
     if (found == 1) v->last_choice = ch; /* the next step's first guess */
     if (found == 1) { /* as hev__optimise_columns, the chosen candidate kept for the next runs */
+      hev__hybrid_deepen(pt, v->hstep, &v->cols[ch.col]); /* a replayed column is still an outline */
       hev__hybrid_eval_kept(pt, v->hstep, &v->cols[ch.col], ch.level, out,
                             ms ? hev__memo_choose(v->memo, ms, ch.col, ch.level) : NULL);
       out->admitted = ch.admitted;

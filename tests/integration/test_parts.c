@@ -37,6 +37,7 @@ static void same_ice(const hev__ice *a, const hev__ice *b, const char *what) {
   memcpy(&y, b, sizeof y);
   x.full_load_Nm = x.drag_Nm = x.fuel_g_per_s = y.full_load_Nm = y.drag_Nm = y.fuel_g_per_s = NULL;
   x.hull = y.hull = NULL;
+  x.torque_nodes = y.torque_nodes = NULL;
   if (memcmp(&x, &y, sizeof x) != 0) fail_msg("%s: the ICE's fields differ", what);
   size_t n = (size_t)a->n_speed * ((size_t)a->n_torque + 2);
   if (memcmp(a->full_load_Nm, b->full_load_Nm, n * sizeof(double)) != 0) fail_msg("%s: the ICE's tables differ", what);

@@ -129,7 +129,7 @@ static int32_t check_demand(fixture *f, double v_kmh, double p_kW, double soc, i
     if (isfinite(least) && hev__hybrid_column_beyond(pt, v->hstep, col, &at_least))
       fail_msg("%.1f km/h %.1f kW SoC %.2f column %d (kind %d): floored beyond its cheapest candidate (%.17g g/s)", v_kmh,
                p_kW, soc, (int)c, (int)col->kind, least);
-    f->floored += isfinite(least) && col->kind == HEV__COL_PARALLEL;
+    f->floored += isfinite(least) && (col->kind == HEV__COL_PARALLEL || col->kind == HEV__COL_SPLIT);
   }
   *n_all = all;
   *n_dead += dead_infeasible;
@@ -207,7 +207,7 @@ static void search_equals_full_evaluation_in(int32_t lanes) {
     assert_true(chose > 10);
     close_preset(&f);
   }
-  assert_true(floored > 100); /* the parallel hybrids' columns */
+  assert_true(floored > 100); /* the parallel hybrids' and the power split's columns */
 }
 
 static void search_equals_full_evaluation(void **state) {
