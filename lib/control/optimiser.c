@@ -153,11 +153,12 @@ static int sweep(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column *c
     const hev__cand_record *rec = ms ? &ms->cols[c] : NULL;
     /* fuel_factor * 0 = 0 where the fuel is cut only for a finite factor > 0 */
     int replay = rec && rec->n_levels == col->n_levels && col->fuel_factor > 0.0 && col->fuel_factor < INFINITY;
-    if (outline && !replay) return 0;
     st->candidates += col->n_levels;
-    /* a column none of whose candidates can win (not one being recorded):
-     * not costed, nor laid out in full */
-    if (bound && !rec && hev__hybrid_column_beyond(pt, hs, col, bound)) continue;
+    /* a column none of whose candidates can win is not costed, nor laid out
+     * in full, nor recorded: a later run of a search that cannot leave it
+     * out lays the step out again and records it then */
+    if (!replay && bound && hev__hybrid_column_beyond(pt, hs, col, bound)) continue;
+    if (outline && !replay) return 0;
     if (!replay) hev__hybrid_deepen(pt, hs, col); /* costed: in full, if laid out in outline */
     int dead = replay ? rec->dead : col->dead;
     if (dead) { /* every candidate infeasible (a machine beyond its speed limit): nothing to cost or offer */
