@@ -288,10 +288,10 @@ static int grid_has(const hev__powertrain *pt, int32_t split) {
 }
 
 /* doubles of one mode's tables (int32 two to a double: series' mech, the
- * split's hulls, a row's stride each) */
+ * hulls, a row's stride each) */
 static size_t grid_doubles(const hev__powertrain *pt, int32_t split) {
   size_t n = (size_t)pt->n_ice_speed * (size_t)grid_stride(pt); /* even: the stride is */
-  return grid_has(pt, split) ? (split ? 2 * n + n / 2 : 4 * n + n / 2) : 0;
+  return grid_has(pt, split) ? (split ? 2 * n + n / 2 : 6 * n) : 0;
 }
 
 static size_t grid_rows(const hev__powertrain *pt) {
@@ -330,7 +330,8 @@ void hev__hybrid_grid_fill(hev__powertrain *pt, void *mem) {
     pt->grid[split] = row;
     size_t n = (size_t)pt->n_ice_speed * (size_t)S;
     double *fuel = t, *t_ice = t + n, *p_ice = t + n, *el0 = t + 2 * n, *el1 = t + 3 * n;
-    int32_t *mech = (int32_t *)(void *)(t + 4 * n), *hull = (int32_t *)(void *)(t + 2 * n);
+    double *gen_out = t + 5 * n; /* series: the power the generators give the bus, -(gen_el[0] + gen_el[1]) */
+    int32_t *mech = (int32_t *)(void *)(t + 4 * n), *hull = split ? (int32_t *)(void *)(t + 2 * n) : mech + n;
     t += grid_doubles(pt, split);
     for (int32_t i = 0; i < pt->n_ice_speed; i++, row++) {
       size_t at = (size_t)i * (size_t)S;
@@ -348,6 +349,8 @@ void hev__hybrid_grid_fill(hev__powertrain *pt, void *mem) {
         row->gen_el[0] = el0 + at;
         row->gen_el[1] = el1 + at;
         row->mech = mech + at;
+        row->hull = hull + at;
+        row->gen_out = gen_out + at;
       }
       hev__em_node nodes[2];
       hev__hybrid_step hs; /* the generators' nodes, as a step's */
@@ -385,8 +388,25 @@ void hev__hybrid_grid_fill(hev__powertrain *pt, void *mem) {
         el1[at + k] = el[1];
         mech[at + k] = (r.feasible != 0) | (r.preferred != 0) << 1;
       }
-      if (split) /* over the column's levels (its candidates), for hev__hybrid_column_beyond */
+      if (split) { /* over the column's levels (its candidates), for hev__hybrid_column_beyond */
         row->n_hull = hev__lower_hull(t_ice + at, fuel + at, pt->n_ice_power, hull + at);
+      } else if (pt->n_ice_power <= HEV__MAX_ICE_LEVELS) {
+        /* over its feasible levels by the generated power, if that rises with the level */
+        double x[HEV__MAX_ICE_LEVELS], y[HEV__MAX_ICE_LEVELS];
+        int32_t idx[HEV__MAX_ICE_LEVELS], nf = 0, rising = 1;
+        for (int32_t k = 0; k < pt->n_ice_power; k++) {
+          gen_out[at + k] = -(el0[at + k] + el1[at + k]);
+          if (!(mech[at + k] & 1)) continue;
+          x[nf] = gen_out[at + k];
+          y[nf] = fuel[at + k];
+          idx[nf] = k;
+          rising &= nf == 0 || x[nf] > x[nf - 1];
+          nf++;
+        }
+        int32_t m = rising && nf > 0 ? hev__lower_hull(x, y, nf, hull + at) : 0;
+        for (int32_t v = 0; v < m; v++) hull[at + v] = idx[hull[at + v]]; /* the levels themselves */
+        row->n_hull = m;
+      }
     }
   }
 }
@@ -694,11 +714,37 @@ static int split_beyond(const hev__powertrain *pt, const hev__hybrid_step *hs, c
   return (least + s * (fixed + hs->p_fd_in_W)) - bound->cost > tol;
 }
 
-int hev__hybrid_column_beyond(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+/* A series candidate's terminal power is its traction part's machines, its
+ * generators' (the grid row's: gen_out given to the bus) and the fixed
+ * loads, exactly: its cost is at least factor F_k - s gen_out_k plus s (the
+ * fixed loads + the least feasible traction part), the first from the
+ * row's hull over its feasible levels. */
+static int series_beyond(const hev__powertrain *pt, hev__hybrid_step *hs, const hev__column *c,
+                         const hev__cost_bound *bound) {
+  const hev__grid_row *g = grid_row(pt, 0, c->grid_speed);
+  if (!g || g->n_hull < 1) return 0;
+  if (!hs->traction_ready) traction_parts(pt, hs, c->mode, c->first_traction, 0); /* an outline counts them only */
+  double trac = INFINITY, trac_mag = 0.0;
+  for (int32_t t = 0; t < c->n_tractions; t++) {
+    const hev__cand *tc = &hs->trac_cand[c->first_traction + t];
+    if (tc->feasible && tc->sum_el_W < trac) trac = tc->sum_el_W;
+    if (tc->feasible && fabs(tc->sum_el_W) > trac_mag) trac_mag = fabs(tc->sum_el_W);
+  }
+  if (trac == INFINITY) return 1; /* no traction part is feasible: no candidate is */
+  double s = bound->s_per_lhv, factor = c->fuel_factor, fixed = hs->dcdc_hv_W + pt->eps.hv_aux_W;
+  double least = factor * hev__hull_least(g->gen_out, g->fuel, g->hull, g->n_hull, s / factor);
+  int32_t top = g->hull[g->n_hull - 1];
+  double mag = factor * g->fuel[top] + s * (fabs(g->gen_out[top]) + trac_mag + fabs(fixed));
+  return (least + s * (fixed + trac)) - bound->cost > 1e-12 * (fabs(bound->cost) + mag);
+}
+
+int hev__hybrid_column_beyond(const hev__powertrain *pt, hev__hybrid_step *hs, const hev__column *c,
                               const hev__cost_bound *bound) {
   static const int32_t downstream[] = {HEV_EM_P3F, HEV_EM_P3R, HEV_EM_P4F, HEV_EM_P4R};
+  if (c->kind != HEV__COL_SPLIT && c->kind != HEV__COL_PARALLEL && c->kind != HEV__COL_SERIES) return 0;
   double s = bound ? bound->s_per_lhv : -1.0, factor = c->fuel_factor;
   if (!(s >= 0.0) || !isfinite(bound->cost) || !(factor > 0.0 && factor < INFINITY)) return 0;
+  if (c->kind == HEV__COL_SERIES) return series_beyond(pt, hs, c, bound);
   const hev__availability *av = &pt->avail[c->mode];
   if (c->kind == HEV__COL_SPLIT) /* without machines at the wheels (split_floor) */
     return !av->j_prop[HEV_EM_P4F] && !av->j_prop[HEV_EM_P4R] && split_beyond(pt, hs, c, bound);

@@ -96,6 +96,9 @@ typedef struct hev__op {
   double loss_dcdc_W;
 } hev__op;
 
+/* control.ice_power_levels' upper bound (the grid's hulls of a series
+ * column are made for at most this many levels). */
+#define HEV__MAX_ICE_LEVELS 201
 /* Most candidates one step of a conventional vehicle can produce: its
  * gears, neutral and the limit point. */
 #define HEV__MAX_OPS (HEV__MAX_GEARS + 2)
@@ -241,7 +244,9 @@ typedef struct hev__grid_row {
   const double *p_ice;     /* series: the ICE's power */
   const double *gen_el[2]; /* series: each generator's electric power (eq. 1), slot by slot */
   const int32_t *mech;     /* series: bit 0 feasible as far as the ICE and generators decide, bit 1 within the torque reserve */
-  const int32_t *hull;     /* split: the lower convex hull of (t_ice, fuel) over the levels, n_hull vertices */
+  const double *gen_out;   /* series: the power the generators give the bus, -(gen_el[0] + gen_el[1]) */
+  const int32_t *hull;     /* the lower convex hull over the levels, n_hull vertices (0: none): split of (t_ice,
+                            * fuel); series of (the power the generators give, fuel) over the feasible levels */
   int32_t n_hull;
 } hev__grid_row;
 
@@ -343,7 +348,7 @@ void hev__hybrid_replay_level(const hev__powertrain *pt, const hev__hybrid_step 
  * (hev__ice_row_floor). A power split's column without machines at the
  * wheels: the floor of column_lanes.h's split_floor over its levels, from
  * its grid row's hull. 0 for any other column. */
-int hev__hybrid_column_beyond(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+int hev__hybrid_column_beyond(const hev__powertrain *pt, hev__hybrid_step *hs, const hev__column *c,
                               const hev__cost_bound *bound);
 /* 1 if the bound leaves out a candidate of fuel rate fuel (the cold-start
  * factor's) and terminal power p (bound NULL: never). */

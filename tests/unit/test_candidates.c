@@ -129,7 +129,7 @@ static int32_t check_demand(fixture *f, double v_kmh, double p_kW, double soc, i
     if (isfinite(least) && hev__hybrid_column_beyond(pt, v->hstep, col, &at_least))
       fail_msg("%.1f km/h %.1f kW SoC %.2f column %d (kind %d): floored beyond its cheapest candidate (%.17g g/s)", v_kmh,
                p_kW, soc, (int)c, (int)col->kind, least);
-    f->floored += isfinite(least) && (col->kind == HEV__COL_PARALLEL || col->kind == HEV__COL_SPLIT);
+    f->floored += isfinite(least) && (col->kind == HEV__COL_PARALLEL || col->kind == HEV__COL_SPLIT || col->kind == HEV__COL_SERIES);
   }
   *n_all = all;
   *n_dead += dead_infeasible;
