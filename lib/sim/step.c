@@ -322,11 +322,13 @@ static int hybrid_step(struct hev_vehicle *v, const hev__demand *d, double dt, d
       }
     }
   }
-  if (!found)
+  if (!found) /* the battery's window named: the candidates' levels may step over a narrow one */
     return hev__fail(&v->err, HEV_ERR_SIMULATION,
                      "step %d: no operating point at %.4g km/h, %.4g kW at the wheels, SoC %.4f (battery, machine and "
-                     "ICE limits all exclude it)",
-                     (int)v->tot.steps + 1, d->speed_mps * 3.6, d->power_W / 1000.0, soc);
+                     "ICE limits exclude every candidate; the battery can give %.4g kW and take %.4g kW, the bus's "
+                     "loads are %.4g kW)",
+                     (int)v->tot.steps + 1, d->speed_mps * 3.6, d->power_W / 1000.0, soc, v->hstep->p_dis_max_W / 1000.0,
+                     v->hstep->p_chg_max_W / 1000.0, (v->hstep->dcdc_hv_W + pt->eps.hv_aux_W) / 1000.0);
   const hev__op *op = &v->hop;
   /* Every loss is >= 0: a negative one would be energy made from nothing,
    * which the audit cannot see (it books it as a loss). */

@@ -5,6 +5,7 @@
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -327,6 +328,36 @@ static void audit_without_fuel(void **state) {
   hev_context_destroy(ctx);
 }
 
+/* A pack whose resistance is fifty times the preset's cannot give the bus
+ * its loads at rest (its voltage limit caps the power), and the idle
+ * column's charging levels step over its narrow window: the step is
+ * reported with the window and the loads, 0.3 kW / 0.925 (the LV load over
+ * the DC/DC's efficiency) = 0.3243 kW. */
+static void no_operating_point_names_the_window(void **state) {
+  (void)state;
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  hev_spec *s;
+  assert_int_equal(hev_spec_from_preset(ctx, "parallel-full-suv", &s), HEV_OK);
+  assert_int_equal(hev_spec_set(s, "battery.r0_factor", 50.0), HEV_OK);
+  hev_vehicle *v;
+  if (hev_vehicle_create(ctx, s, &v)) fail_msg("%s", hev_last_error(ctx));
+  hev_cycle *c;
+  assert_int_equal(hev_cycle_builtin(ctx, "wltc3b", &c), HEV_OK);
+  assert_int_equal(hev_run(v, c, NULL, NULL, NULL, NULL), HEV_ERR_SIMULATION);
+  const char *e = hev_vehicle_error(v), *give = strstr(e, "the battery can give ");
+  double dis = -1.0, chg = -1.0, loads = -1.0;
+  if (!strstr(e, "step 1: no operating point at 0 km/h") || !give ||
+      sscanf(give, "the battery can give %lf kW and take %lf kW, the bus's loads are %lf kW", &dis, &chg, &loads) != 3)
+    fail_msg("%s", e);
+  assert_double_near(loads, 0.3 / 0.925, 5e-5);
+  assert_true(dis > 0.0 && dis < loads && chg > 0.0); /* the battery alone cannot carry the loads */
+  hev_vehicle_destroy(v);
+  hev_spec_destroy(s);
+  hev_cycle_destroy(c);
+  hev_context_destroy(ctx);
+}
+
 /* A plug-in's charge-depleting run over WLTC 3b three times back to back:
  * from a full battery the vehicle drives electrically, starting its ICE only
  * when the power or the speed needs it, until the SoC comes down to the CS
@@ -566,6 +597,7 @@ int main(void) {
     cmocka_unit_test(infeasible_requests_are_reported),
     cmocka_unit_test(braking_at_the_bottom_of_the_window),
     cmocka_unit_test(audit_without_fuel),
+    cmocka_unit_test(no_operating_point_names_the_window),
     cmocka_unit_test(charge_depleting_run),
     cmocka_unit_test(callers_of_older_headers),
   };
