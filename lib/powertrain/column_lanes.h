@@ -21,18 +21,19 @@ enum { LANES = HEV__LANES };
 
 /* The shapes compiled with constants: P2 and a belt or crank machine
  * (parallel, in gear, traction and overrun), a belt machine alone, and the
- * power split's and the series drive's columns with one machine each side. */
+ * power split's column with one machine each side. (A series column is the
+ * grid's: series_grid_v.) */
 #define SHAPE_LIST                                   \
   SHAPE(HEV__COL_PARALLEL, 2, 1, 0, 0, 0, 1)         \
   SHAPE(HEV__COL_PARALLEL, 1, 0, 0, 0, 0, 1)         \
   SHAPE(HEV__COL_OVERRUN, 2, 1, 0, 0, 0, 1)          \
   SHAPE(HEV__COL_OVERRUN, 1, 0, 0, 0, 0, 1)          \
-  SHAPE(HEV__COL_SPLIT, 0, 0, 1, 1, 0, 1)            \
-  SHAPE(HEV__COL_SERIES, 0, 0, 0, 0, 1, 1)
+  SHAPE(HEV__COL_SPLIT, 0, 0, 1, 1, 0, 1)
 
-/* The plan of candidates l .. l + LANES - 1 of column c (a planned kind;
- * lanes past the column's end are harmless: the look-ups are clamped, the
- * results not read). Each lane's inputs are those eval_1 computes. */
+/* The plan of candidates l .. l + LANES - 1 of column c (parallel, overrun
+ * or split; lanes past the column's end are harmless: the look-ups are
+ * clamped, the results not read). Each lane's inputs are those eval_1
+ * computes. */
 HOT void plan_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, hk_shape sh, int32_t l,
                 hk_plan_v *restrict pl, hk_cand_v *restrict r, int32_t *gear) {
   double n_power_1 = (double)(pt->n_ice_power - 1);
@@ -40,22 +41,6 @@ HOT void plan_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
   cand_init_v(r, c);
   for (int k = 0; k < LANES; k++) gear[k] = c->gear;
   switch (sh.kind) {
-  case HEV__COL_SERIES: {
-    double kk[LANES], sum_el[LANES];
-    int32_t feasible[LANES];
-    for (int k = 0; k < LANES; k++) {
-      int32_t g = c->first_traction + (l + k) % c->n_tractions;
-      const hev__cand *t = &hs->trac_cand[g];
-      kk[k] = (double)((l + k) / c->n_tractions);
-      feasible[k] = t->feasible;
-      sum_el[k] = t->sum_el_W;
-      gear[k] = t->gear;
-    }
-    r->feasible = hev__mask(feasible);
-    r->sum_el_W = hev__load(sum_el);
-    series_plan_v(pt, c, sh, c->t_max * c->w_ice * (hev__load(kk) / n_power_1), NULL, pl, r);
-    break;
-  }
   case HEV__COL_PARALLEL:
     parallel_plan_v(pt, hs, c, sh, c->p_max * level / n_power_1, hev__false(), hev__splat(1.0), pl, r);
     break;
@@ -232,7 +217,6 @@ HOT int split_floor_out(const split_floor *f, int32_t l) {
  * candidate. */
 HOT int planned_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, hk_shape sh,
                   const hev__cost_bound *bound, const hev__cand_soa *out) {
-  if (sh.kind == HEV__COL_SERIES && c->grid) return series_grid_v(pt, hs, c, sh, bound, out);
   lane_block *w = (lane_block *)(((uintptr_t)out->lanes + 63) & ~(uintptr_t)63);
   int32_t nb = (c->n_levels + LANES - 1) / LANES, slots = n_slots_v(sh), n = 0;
   split_floor fl;
@@ -301,6 +285,8 @@ HOT int planned_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const h
 int LANE_ENTRY(hev__hybrid_eval_column)(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
                                         const hev__cost_bound *bound, const hev__cand_soa *out) {
   int32_t n = c->n_levels, kind = c->kind;
+  if (kind == HEV__COL_SERIES && n >= 2) /* every series column has its grid row; without one, the scalar code */
+    return c->grid ? 1 + series_grid_v(pt, hs, c, hev__shape_of(c, kind), bound, out) : 0;
   if (hev__planned(kind) && n >= 2) {
     hk_shape sh = hev__shape_of(c, kind);
     SHAPE_LIST

@@ -279,8 +279,8 @@ static int32_t traction_parts(const hev__powertrain *pt, hev__hybrid_step *hs, i
  * and points into tables of the column's levels and the lanes past its end
  * (at most 3; a series column's level k is candidate k * n_tractions +
  * gear). Memory: the rows of both modes, then each mode's tables, array
- * after array (series: fuel, p_ice, gen_el[0], gen_el[1], mech in int32;
- * split: fuel, t_ice). */
+ * after array (series: fuel, p_ice, gen_el[0], gen_el[1], mech and hull in
+ * int32, gen_out; split: fuel, t_ice, hull in int32). */
 static int32_t grid_stride(const hev__powertrain *pt) { return (pt->n_ice_power + 3 + 3) / 4 * 4; }
 
 static int grid_has(const hev__powertrain *pt, int32_t split) {
@@ -738,38 +738,49 @@ static int series_beyond(const hev__powertrain *pt, hev__hybrid_step *hs, const 
   return (least + s * (fixed + trac)) - bound->cost > 1e-12 * (fabs(bound->cost) + mag);
 }
 
-int hev__hybrid_column_beyond(const hev__powertrain *pt, hev__hybrid_step *hs, const hev__column *c,
-                              const hev__cost_bound *bound) {
+/* A parallel column in gear without a slipping clutch or machines past the
+ * gearbox (hev__hybrid_column_beyond): the ICE map row's floor of fuel -
+ * s/LHV w T over its torques, plus s/LHV (fixed + p_gb_in). */
+static int parallel_beyond(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                           const hev__cost_bound *bound) {
   static const int32_t downstream[] = {HEV_EM_P3F, HEV_EM_P3R, HEV_EM_P4F, HEV_EM_P4R};
-  if (c->kind != HEV__COL_SPLIT && c->kind != HEV__COL_PARALLEL && c->kind != HEV__COL_SERIES) return 0;
-  double s = bound ? bound->s_per_lhv : -1.0, factor = c->fuel_factor;
-  if (!(s >= 0.0) || !isfinite(bound->cost) || !(factor > 0.0 && factor < INFINITY)) return 0;
-  if (c->kind == HEV__COL_SERIES) return series_beyond(pt, hs, c, bound);
-  const hev__availability *av = &pt->avail[c->mode];
-  if (c->kind == HEV__COL_SPLIT) /* without machines at the wheels (split_floor) */
-    return !av->j_prop[HEV_EM_P4F] && !av->j_prop[HEV_EM_P4R] && split_beyond(pt, hs, c, bound);
-  if (c->kind != HEV__COL_PARALLEL || c->slip || c->gear < 1) return 0;
+  if (c->slip || c->gear < 1) return 0;
   for (int k = 0; k < 4; k++)
-    if (av->j_prop[downstream[k]]) return 0;
+    if (pt->avail[c->mode].j_prop[downstream[k]]) return 0;
   const hev__ice *ice = &pt->ice;
   hev__ice_row row = c->row;
   if (c->outline) hev__ice_row_at(ice, c->w_ice, &row); /* an outline has no ICE row */
-  double w = c->w_ice, lambda = s * w, m = lambda / factor;
-  /* fuel - s/LHV w T over the map's torques: the two rows' hulls mixed as
-   * the row mixes them (the least of a sum is at least the sum of the
-   * leasts), and below torque0 the Willans line, whose least over [0,
-   * torque0] is at an end (torque0's value is the map's at node 0) */
-  double least = factor * ((1.0 - row.a) * hev__ice_row_floor(ice, row.i, m) + row.a * hev__ice_row_floor(ice, row.i + 1, m));
+  double s = bound->s_per_lhv, factor = c->fuel_factor, lambda = s * c->w_ice, m = lambda / factor;
+  /* the two rows' hulls mixed as the row mixes them (the least of a sum is
+   * at least the sum of the leasts), and below torque0 the Willans line,
+   * whose least over [0, torque0] is at an end (torque0's value is the
+   * map's at node 0) */
+  double least =
+      factor * ((1.0 - row.a) * hev__ice_row_floor(ice, row.i, m) + row.a * hev__ice_row_floor(ice, row.i + 1, m));
   if (ice->torque0_Nm > 0.0) {
     double f0 = row.drag_Nm < 0.0 ? row.fuel_lo_g_per_s * (0.0 - row.drag_Nm) / row.willans_span_Nm : 0.0;
     if (factor * f0 < least) least = factor * f0;
   }
+  int32_t last = ice->n_torque - 1;
   double fixed = hs->dcdc_hv_W + pt->eps.hv_aux_W, p_gb = hs->p_gb_in_W[c->gear - 1];
-  double top = ice->torque0_Nm + (ice->n_torque - 1) * ice->dtorque_Nm;
-  double f_top = row.lo[ice->n_torque - 1] > row.hi[ice->n_torque - 1] ? row.lo[ice->n_torque - 1] : row.hi[ice->n_torque - 1];
+  double top = ice->torque0_Nm + last * ice->dtorque_Nm, f_top = row.lo[last] > row.hi[last] ? row.lo[last] : row.hi[last];
   double slack = s * 2e-6 / (pt->fd.efficiency * pt->gb.efficiency); /* output_side's 1e-6 W at the wheels */
   double tol = 1e-12 * (fabs(bound->cost) + factor * f_top + lambda * fabs(top) + s * (fabs(fixed) + fabs(p_gb))) + slack;
   return (least + s * (fixed + p_gb)) - bound->cost > tol;
+}
+
+int hev__hybrid_column_beyond(const hev__powertrain *pt, hev__hybrid_step *hs, const hev__column *c,
+                              const hev__cost_bound *bound) {
+  double s = bound ? bound->s_per_lhv : -1.0, factor = c->fuel_factor;
+  if (!(s >= 0.0) || !isfinite(bound->cost) || !(factor > 0.0 && factor < INFINITY)) return 0;
+  const int32_t *j_prop = pt->avail[c->mode].j_prop;
+  switch (c->kind) {
+  case HEV__COL_PARALLEL: return parallel_beyond(pt, hs, c, bound);
+  case HEV__COL_SERIES: return series_beyond(pt, hs, c, bound);
+  case HEV__COL_SPLIT: /* without machines at the wheels (split_floor) */
+    return !j_prop[HEV_EM_P4F] && !j_prop[HEV_EM_P4R] && split_beyond(pt, hs, c, bound);
+  default: return 0;
+  }
 }
 
 int32_t hev__hybrid_lanes_available(void) {

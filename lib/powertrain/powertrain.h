@@ -347,7 +347,11 @@ void hev__hybrid_replay_level(const hev__powertrain *pt, const hev__hybrid_step 
  * P_ICE, plus s/LHV (fixed + p_gb_in): the map row's hulls bound that
  * (hev__ice_row_floor). A power split's column without machines at the
  * wheels: the floor of column_lanes.h's split_floor over its levels, from
- * its grid row's hull. 0 for any other column. */
+ * its grid row's hull. A series column: its candidates' terminal power is
+ * exactly their traction part's, their generators' and the fixed loads, so
+ * the least over its feasible levels of the fuel less s/LHV the generated
+ * power (its grid row's hull), plus s/LHV (fixed + the least feasible
+ * traction part). 0 for any other column. */
 int hev__hybrid_column_beyond(const hev__powertrain *pt, hev__hybrid_step *hs, const hev__column *c,
                               const hev__cost_bound *bound);
 /* 1 if the bound leaves out a candidate of fuel rate fuel (the cold-start
