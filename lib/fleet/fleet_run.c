@@ -542,8 +542,12 @@ static void run_row(const engine *e, worker *w, const hev__fleet_row *row, row_o
     }
     if (rs) {
       char run_msg[HEV__ERR_LEN + 512];
-      snprintf(run_msg, sizeof run_msg, "row %lld (id '%s'), %s: %s", (long long)row->number, id, t->name,
-               hev_vehicle_error(w->v));
+      const char *why = hev_vehicle_error(w->v);
+      size_t nl = strlen(t->name);
+      /* a procedure's message names it already ("phev-wltp: ..."): once */
+      int named = strncmp(why, t->name, nl) == 0 && why[nl] == ':';
+      snprintf(run_msg, sizeof run_msg, "row %lld (id '%s'), %s%s%s", (long long)row->number, id,
+               named ? "" : t->name, named ? "" : ": ", why);
       row_failed(e, out, row, id, base, t, rs, run_msg);
     }
   }

@@ -118,7 +118,7 @@ static int teardown(void **state) {
                                       "mal2.csv", "mal4.csv", "malstop.csv", "malp.csv", "victim.csv",
                                       "victim.link", "v.csv.partial", "v.csv.part-1-of-2", "cr.csv", "cr_out.csv",
                                       "nomem.csv", "nomem.csv.partial", "nomem.csv.partial.journal",
-                                      "nomem_fleet.csv"};
+                                      "nomem_fleet.csv", "proc_fleet.csv", "proc.csv"};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) remove(path(names[i]));
   return rmdir(dir) == 0 ? 0 : -1;
 }
@@ -706,6 +706,29 @@ static void output_over_the_fleet_file_is_refused(void **state) {
   }
 }
 
+/* A failed procedure's message names the procedure once: the row's prefix
+ * and the procedure's own ("phev-wltp: ...") are not both written. */
+static void a_failed_procedure_is_named_once(void **state) {
+  (void)state;
+  write_file("proc_fleet.csv", "id,base\nhev,parallel-full-suv\n");
+  static const char *procs[] = {"phev-wltp"};
+  hev_fleet_options o = HEV_FLEET_OPTIONS_INIT;
+  o.jobs = 1;
+  o.procedures = procs;
+  o.n_procedures = 1;
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  hev_fleet_report rep = {0};
+  rep.struct_size = sizeof rep;
+  assert_int_equal(hev_fleet_run(ctx, path("proc_fleet.csv"), path("proc.csv"), &o, &rep), HEV_OK);
+  hev_context_destroy(ctx);
+  char *text = read_file(path("proc.csv"), NULL);
+  assert_non_null(text);
+  CONTAINS(text, "row 1 (id 'hev'), phev-wltp: the vehicle is not charged off-vehicle");
+  assert_null(strstr(text, "phev-wltp: phev-wltp:"));
+  free(text);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(same_output_for_any_threads_and_chunks),
@@ -721,6 +744,7 @@ int main(void) {
       cmocka_unit_test(malformed_lines_fail_their_rows_only),
       cmocka_unit_test(line_numbers_with_cr_and_crlf),
       cmocka_unit_test(output_over_the_fleet_file_is_refused),
+      cmocka_unit_test(a_failed_procedure_is_named_once),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
