@@ -250,7 +250,10 @@ add_library(hevsim::hevsim_static ALIAS hevsim_static)
 if(HEVSIM_BUILD_CLI)
   file(GLOB HEV_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.c)
   if(HEV_CLI_SOURCES)
-    add_executable(hevsim_cli ${HEV_CLI_SOURCES})
+    # The tool links the public API only; it compiles the library's one
+    # reader of decimal numbers too, so that both read numbers alike.
+    add_executable(hevsim_cli ${HEV_CLI_SOURCES} ${PROJECT_SOURCE_DIR}/lib/core/decimal.c)
+    target_include_directories(hevsim_cli PRIVATE ${PROJECT_SOURCE_DIR}/lib)
     set_target_properties(hevsim_cli PROPERTIES OUTPUT_NAME hevsim)
     # The installed tool finds the installed library relative to itself.
     if(NOT IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")

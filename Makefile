@@ -33,7 +33,7 @@ DEB_PACKAGES := cmake make gcc g++ libc6-dev binutils pkg-config \
                 libjansson-dev libcsv-dev libcmocka-dev valgrind libsundials-dev libsuitesparse-dev \
                 python3 python3-pytest python3-numpy python3-matplotlib python3-pandas \
                 libopenmpi-dev openmpi-bin \
-                doxygen abigail-tools
+                doxygen abigail-tools locales
 
 SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 

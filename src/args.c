@@ -6,30 +6,13 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "core/decimal.h"
 
-/* A decimal number as the vehicle files and CSV readers take one
- * ([+-]digits[.digits][e[+-]digits]): strtod alone also reads hexadecimal,
- * "inf", "nan" and leading blanks. */
-int cli_decimal(const char *text, double *out) {
-  const char *p = text;
-  if (*p == '+' || *p == '-') p++;
-  int digits = 0;
-  while (isdigit((unsigned char)*p)) p++, digits++;
-  if (*p == '.') {
-    p++;
-    while (isdigit((unsigned char)*p)) p++, digits++;
-  }
-  if (!digits) return 0;
-  if (*p == 'e' || *p == 'E') {
-    p++;
-    if (*p == '+' || *p == '-') p++;
-    if (!isdigit((unsigned char)*p)) return 0;
-    while (isdigit((unsigned char)*p)) p++;
-  }
-  if (*p != '\0') return 0;
-  *out = strtod(text, NULL);
-  return 1;
-}
+/* A decimal number as the vehicle keys and CSV readers take one
+ * (core/decimal.h: [+-]digits[.digits][e[+-]digits], finite, not below
+ * the smallest normal double): strtod alone also reads hexadecimal, "inf",
+ * "nan" and leading blanks. */
+int cli_decimal(const char *text, double *out) { return hev__decimal(text, out) == HEV__DECIMAL_OK; }
 
 /* A whole number in decimal digits (an optional sign), any size: *out is
  * its value when it fits a long, else the sign's LONG_MIN / LONG_MAX (the

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "core/decimal.h"
 
 #define MAX_COLS 4
 
@@ -29,7 +30,6 @@ static const columns k_ice = {3, 3, {"speed_rpm", "torque_Nm", "fuel_g_per_s"}, 
 static const columns k_battery = {4, 3, {"time_s", "current_A", "voltage_V", "soc"}, "time_s, current_A, voltage_V"};
 
 /* A number's text: longer is no number this command reads. */
-#define NUMBER_MAX 128
 /* A value quoted in a message. */
 #define TEXT_MAX 48
 
@@ -89,32 +89,30 @@ static void data_field(table *t, const char *s, size_t len) {
       fail(t, "%ld:%d (%s): empty field, expected a number", t->row_line, t->field + 1, name);
       return;
     }
-    if (len >= NUMBER_MAX) {
-      fail(t, "%ld:%d (%s): field of %zu bytes, longer than a number this command reads (%d)", t->row_line,
-           t->field + 1, name, len, NUMBER_MAX - 1);
+    if (len > HEV__DECIMAL_MAX_LEN) {
+      fail(t, "%ld:%d (%s): a number of at most %d characters, got %zu", t->row_line, t->field + 1, name,
+           HEV__DECIMAL_MAX_LEN, len);
       return;
     }
-    char num[NUMBER_MAX];
+    char num[HEV__DECIMAL_MAX_LEN + 1];
     memcpy(num, s, len);
     num[len] = '\0';
-    /* decimal notation only, the tool's one rule (cli_decimal); a NUL byte
+    /* the cycle reader's rule and messages (core/decimal.h); a NUL byte
      * would end the text early */
-    int nul = memchr(s, '\0', len) != NULL;
-    double x;
-    if (nul || !cli_decimal(num, &x)) {
-      /* strtod only tells the cycle reader's three messages apart */
-      char *end;
-      double y = strtod(num, &end);
-      if (nul || end == num || *end != '\0')
-        fail(t, "%ld:%d (%s): not a number: '%s'%s", t->row_line, t->field + 1, name, text, more);
-      else if (!isfinite(y))
-        fail(t, "%ld:%d (%s): value must be a finite number, got %s", t->row_line, t->field + 1, name, text);
-      else /* hexadecimal, blanks inside quotes */
-        fail(t, "%ld:%d (%s): not a decimal number: '%s'", t->row_line, t->field + 1, name, text);
+    double x = 0.0;
+    hev__decimal_status ds = memchr(s, '\0', len) ? HEV__DECIMAL_NOT_NUMBER : hev__decimal(num, &x);
+    if (ds == HEV__DECIMAL_NOT_FINITE) {
+      fail(t, "%ld:%d (%s): value must be a finite number, got %s", t->row_line, t->field + 1, name, text);
       return;
     }
-    if (!isfinite(x)) { /* 1e999, which overflows */
-      fail(t, "%ld:%d (%s): value must be a finite number, got %s", t->row_line, t->field + 1, name, text);
+    if (ds == HEV__DECIMAL_UNDERFLOW) {
+      fail(t, "%ld:%d (%s): %s is below the smallest nonzero number read (" HEV__DECIMAL_MIN_TEXT
+           "); write 0 for zero", t->row_line, t->field + 1, name, text);
+      return;
+    }
+    if (ds != HEV__DECIMAL_OK) {
+      fail(t, "%ld:%d (%s): not a %snumber: '%s'%s", t->row_line, t->field + 1, name,
+           ds == HEV__DECIMAL_SYNTAX ? "decimal " : "", text, more);
       return;
     }
     t->row[c] = x;

@@ -23,6 +23,20 @@ foreach(_label unit integration regression)
   endforeach()
 endforeach()
 
+# A locale whose decimal point is a comma, for test_decimal: built into the
+# build tree (LOCPATH), so that the machine's own locales do not matter.
+find_program(HEV_LOCALEDEF localedef)
+find_file(HEV_LOCALE_SOURCE de_DE PATHS /usr/share/i18n/locales NO_DEFAULT_PATH)
+if(HEV_LOCALEDEF AND HEV_LOCALE_SOURCE)
+  set(_locdir ${CMAKE_CURRENT_BINARY_DIR}/locale)
+  add_custom_command(OUTPUT ${_locdir}/de_DE.UTF-8/LC_NUMERIC
+                     COMMAND ${CMAKE_COMMAND} -E make_directory ${_locdir}
+                     COMMAND ${HEV_LOCALEDEF} -i de_DE -f UTF-8 ${_locdir}/de_DE.UTF-8
+                     COMMENT "Building the test locale de_DE.UTF-8" VERBATIM)
+  add_custom_target(hev_test_locale ALL DEPENDS ${_locdir}/de_DE.UTF-8/LC_NUMERIC)
+  set_property(TEST test_decimal APPEND PROPERTY ENVIRONMENT "LOCPATH=${_locdir}" "HEVSIM_TEST_LOCPATH=${_locdir}")
+endif()
+
 if(TARGET hevsim_cli)
   file(GLOB _cli CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cmake)
   foreach(_script ${_cli})

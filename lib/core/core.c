@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 #include "core/core.h"
 
+#include "core/decimal.h"
+
 #include <ctype.h>
-#include <locale.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -88,34 +89,12 @@ int hev__check_struct_size(uint32_t struct_size, size_t minimum) {
 }
 
 int hev__parse_number(const char *text, double *out) {
-  char buf[128];
+  char buf[HEV__DECIMAL_MAX_LEN + 1];
   while (*text == ' ' || *text == '\t') text++;
   size_t n = strlen(text);
   while (n > 0 && (text[n - 1] == ' ' || text[n - 1] == '\t')) n--;
-  if (n == 0 || n >= sizeof buf) return 0;
+  if (n > HEV__DECIMAL_MAX_LEN) return HEV__DECIMAL_TOO_LONG;
   memcpy(buf, text, n);
   buf[n] = '\0';
-  const char *word = buf + (buf[0] == '+' || buf[0] == '-');
-  int special = 0;
-  if (strlen(word) == 3 || strlen(word) == 8) {
-    char low[9] = {0};
-    for (size_t i = 0; word[i] && i < 8; i++) low[i] = (char)tolower((unsigned char)word[i]);
-    special = strcmp(low, "nan") == 0 || strcmp(low, "inf") == 0 || strcmp(low, "infinity") == 0;
-  }
-  if (!special) {
-    for (size_t i = 0; i < n; i++) {
-      char ch = buf[i];
-      if (!(isdigit((unsigned char)ch) || ch == '+' || ch == '-' || ch == '.' || ch == 'e' || ch == 'E')) return 0;
-    }
-    /* strtod reads the locale's decimal point: put it in place of '.' */
-    const char *point = localeconv()->decimal_point;
-    if (point && point[0] && point[0] != '.' && point[1] == '\0')
-      for (size_t i = 0; i < n; i++)
-        if (buf[i] == '.') buf[i] = point[0];
-  }
-  char *end;
-  double v = strtod(buf, &end);
-  if (end == buf || *end != '\0') return 0;
-  *out = v;
-  return 1;
+  return hev__decimal(buf, out);
 }

@@ -56,10 +56,8 @@ struct hev_context {
 hev__alloc hev__ctx_alloc(const hev_context *ctx);
 hev__err *hev__ctx_err(hev_context *ctx);
 
-/* Read a whole text as a number: decimal notation ("1500", "-2.5e3"),
- * independent of the C locale; also "nan" and "inf" (so that the caller
- * can reject them as not finite with a clear message). Leading and
- * trailing blanks are allowed. Returns 0 if the text is not a number. */
+/* Read a whole text as a number (hev__decimal, core/decimal.h), leading and
+ * trailing blanks allowed. Returns its hev__decimal_status (0: read). */
 int hev__parse_number(const char *text, double *out);
 
 /* The spec key prefix of each machine position, by enum hev_em_position

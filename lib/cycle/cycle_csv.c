@@ -4,13 +4,13 @@
  * SPDX-License-Identifier: BSD-3-Clause */
 #include <csv.h>
 #include <errno.h>
-#include <locale.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/decimal.h"
 #include "cycle/cycle.h"
 
 /* The quantities a column can carry; EXTRA is slope or altitude. */
@@ -73,23 +73,6 @@ static void quote_text(char *dst, const char *s, size_t len) {
   if (len >= TEXT_MAX) len = TEXT_MAX - 1;
   memcpy(dst, s, len);
   dst[len] = '\0';
-}
-
-/* strtod reads the decimal point of LC_NUMERIC, which the host program may
- * have set; files always use '.'. Rewrite the point for the locale, as
- * jansson does for JSON. num holds at most FIELD_MAX bytes of FIELD_MAX + 8. */
-static void point_for_locale(char *num) {
-  const char *dp = localeconv()->decimal_point;
-  char *p = strchr(num, '.');
-  if (!p || !dp || strcmp(dp, ".") == 0) return;
-  size_t dl = strlen(dp);
-  if (dl == 0 || dl > 8) return;
-  memmove(p + dl, p + 1, strlen(p + 1) + 1);
-  memcpy(p, dp, dl);
-}
-
-static int isnumchar(char ch) {
-  return (ch >= '0' && ch <= '9') || ch == '.' || ch == '+' || ch == '-' || ch == 'e' || ch == 'E';
 }
 
 static int fail_field(parse_state *st, int32_t field, int status, const char *fmt, ...)
@@ -171,24 +154,28 @@ static void data_field(parse_state *st, const char *s, size_t len) {
     fail_field(st, i, HEV_ERR_PARSE, "field longer than %d bytes", FIELD_MAX);
     return;
   }
-  char num[FIELD_MAX + 8];
+  char num[FIELD_MAX + 1];
   memcpy(num, s, len);
   num[len] = '\0';
-  int plain = 1;
-  for (size_t j = 0; plain && j < len; j++) plain = isnumchar(num[j]);
-  if (plain) point_for_locale(num);
-  char *end = num;
-  double x = strtod(num, &end);
-  if (end == num || *end != '\0') {
-    fail_field(st, i, HEV_ERR_PARSE, "not a number: '%s'%s", text, len >= TEXT_MAX ? "..." : "");
-    return;
-  }
-  if (!isfinite(x)) { /* "nan", "inf", or 1e999, which overflows */
+  double x = 0.0;
+  /* a NUL byte inside the field would end the text early */
+  hev__decimal_status ds = memchr(s, '\0', len) ? HEV__DECIMAL_NOT_NUMBER : hev__decimal(num, &x);
+  if (ds == HEV__DECIMAL_NOT_FINITE) { /* "nan", "inf", or 1e999, which overflows */
     fail_field(st, i, HEV_ERR_PARSE, "value must be a finite number, got %s", text);
     return;
   }
-  if (!plain) { /* hexadecimal and other forms strtod takes beyond decimal */
-    fail_field(st, i, HEV_ERR_PARSE, "not a decimal number: '%s'", text);
+  if (ds == HEV__DECIMAL_UNDERFLOW) {
+    fail_field(st, i, HEV_ERR_PARSE, "%s is below the smallest nonzero number read (" HEV__DECIMAL_MIN_TEXT
+               "); write 0 for zero", text);
+    return;
+  }
+  if (ds == HEV__DECIMAL_TOO_LONG) {
+    fail_field(st, i, HEV_ERR_PARSE, "a number of at most %d characters, got %zu", HEV__DECIMAL_MAX_LEN, len);
+    return;
+  }
+  if (ds != HEV__DECIMAL_OK) {
+    fail_field(st, i, HEV_ERR_PARSE, "not a %snumber: '%s'%s", ds == HEV__DECIMAL_SYNTAX ? "decimal " : "", text,
+               len >= TEXT_MAX ? "..." : "");
     return;
   }
   int q = st->field_q[i];

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/decimal.h"
 #include "spec/spec.h"
 
 #define MAX_BASE_DEPTH 8
@@ -209,9 +210,19 @@ int hev__spec_set_text(struct hev_spec *spec, int32_t id, const char *text, hev_
   if (k->type == HEV_PARAM_CHOICE || k->type == HEV_PARAM_STRING) return hev__spec_set_str(spec, id, text, err);
   if (k->type == HEV_PARAM_NUMBER) {
     double v;
-    if (!hev__parse_number(text, &v))
-      return hev__fail(err, HEV_ERR_TYPE, "%s: must be a decimal number, got '%s'", key, text);
-    return hev__spec_set_num(spec, id, v, err);
+    switch (hev__parse_number(text, &v)) {
+    case HEV__DECIMAL_OK: return hev__spec_set_num(spec, id, v, err);
+    case HEV__DECIMAL_NOT_FINITE: return hev__fail(err, HEV_ERR_RANGE, "%s: must be a finite number, got '%s'", key, text);
+    case HEV__DECIMAL_UNDERFLOW:
+      return hev__fail(err, HEV_ERR_RANGE,
+                       "%s: '%s' is below the smallest nonzero number read (" HEV__DECIMAL_MIN_TEXT
+                       "); write 0 for zero",
+                       key, text);
+    case HEV__DECIMAL_TOO_LONG:
+      return hev__fail(err, HEV_ERR_TYPE, "%s: a number of at most %d characters, got %zu", key,
+                       HEV__DECIMAL_MAX_LEN, strlen(text));
+    default: return hev__fail(err, HEV_ERR_TYPE, "%s: must be a decimal number, got '%s'", key, text);
+    }
   }
   json_error_t je;
   json_t *arr = json_loads(text, JSON_DECODE_ANY, &je);

@@ -48,6 +48,9 @@ hev_bad(ARGS run --cycle "${HEV_WORK}/no_time.csv" NAMES no_time.csv time_s)
 # Run options.
 hev_bad(ARGS run --initial-soc 1.5 NAMES --initial-soc 1.5)
 hev_bad(ARGS run --initial-soc -0.1 NAMES --initial-soc)
+# below the smallest normal double: refused, not read as 0 (core/decimal.h)
+hev_exec(u 2 run --initial-soc 1e-400)
+hev_contains("run --initial-soc 1e-400" "${u_err}" "--initial-soc needs a number, got '1e-400'")
 # numbers of options: the range with the value as typed (not the library's
 # clamped value or its sentinel)
 hev_bad(ARGS run --cycle hwfet --substeps 0 NAMES "--substeps: must be within [1, 1000], got 0")

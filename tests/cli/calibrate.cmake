@@ -43,6 +43,10 @@ hev_samples_refused(ice no_fuel.csv "speed_rpm,torque_Nm\n1000,50\n"
                     "no_fuel.csv:1: the header has no column fuel_g_per_s")
 hev_samples_refused(ice bad_number.csv "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\n1200,abc,1.3\n"
                     "bad_number.csv:3:2 (torque_Nm): not a number: 'abc'")
+hev_samples_refused(ice tiny.csv "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\n1200,1e-400,1.3\n"
+                    "tiny.csv:3:2 (torque_Nm): 1e-400 is below the smallest nonzero number read (2.2e-308)")
+hev_samples_refused(ice hex.csv "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\n0x10,60,1.3\n"
+                    "hex.csv:3:1 (speed_rpm): not a decimal number: '0x10'")
 hev_samples_refused(ice few.csv "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\n2000,80,2.0\n"
                     "2 samples are too few for a 10 x 10 grid")
 hev_exec(u 2 calibrate motor x.csv)

@@ -176,6 +176,20 @@ static void setters(void **state) {
   assert_int_equal(hev_spec_set_text(s, "mass_kg", " 1.6e3 "), HEV_OK);
   assert_double_near(get(s, "mass_kg"), 1600.0, 0.0);
   assert_int_equal(hev_spec_set_text(s, "mass_kg", "-inf"), HEV_ERR_RANGE);
+  assert_int_equal(hev_spec_set_text(s, "mass_kg", "1e999"), HEV_ERR_RANGE); /* overflows: the text quoted */
+  CONTAINS(hev_spec_error(s), "mass_kg: must be a finite number, got '1e999'");
+  /* a nonzero value below DBL_MIN would read as 0: refused, not rounded */
+  assert_int_equal(hev_spec_set_text(s, "rotating_mass_fraction", "1e-400"), HEV_ERR_RANGE);
+  assert_string_equal(hev_spec_error(s), "rotating_mass_fraction: '1e-400' is below the smallest nonzero number "
+                                         "read (2.2e-308); write 0 for zero");
+  assert_int_equal(hev_spec_set_text(s, "rotating_mass_fraction", "0e-400"), HEV_OK); /* zero is zero */
+  assert_double_near(get(s, "rotating_mass_fraction"), 0.0, 0.0);
+  char longest[300];
+  memset(longest, '0', sizeof longest);
+  longest[299] = '\0';
+  assert_int_equal(hev_spec_set_text(s, "mass_kg", longest), HEV_ERR_TYPE);
+  assert_string_equal(hev_spec_error(s), "mass_kg: a number of at most 255 characters, got 299");
+  assert_double_near(get(s, "mass_kg"), 1600.0, 0.0); /* every refusal left it as it was */
   assert_int_equal(hev_spec_set_text(s, "fuel.type", "diesel_b7"), HEV_OK);
   assert_int_equal(hev_spec_set_text(s, "gearbox.ratios", "[3.5, 2.0, 1.2]"), HEV_OK);
   assert_int_equal(hev_spec_set_text(s, "gearbox.ratios", "3.5"), HEV_ERR_TYPE);
