@@ -255,6 +255,36 @@ static hev__demand share_of(const hev__demand *d, double f) {
   return x;
 }
 
+/* The largest share f of demand d (to 1/4096) for which a candidate is
+ * feasible, into v->hop and *share; found: whether f = 0 (nothing of the
+ * demand) already has one. Without it, the largest of 1/2, 1/4, ...
+ * 1/4096 that has one (feasibility is not monotone in the share); then
+ * bisection between it and twice it. Returns 0 if no share has one. */
+static int largest_share(struct hev_vehicle *v, const hev__demand *d, const hev__sup_decision *sd,
+                         const hev__ice_decision *id, double soc, double dt, double s, int found, double *share,
+                         int32_t *evaluated, int32_t *n_feasible) {
+  double lo = 0.0, hi = 1.0;
+  int32_t nf_try = 0;
+  for (int i = 1; !found && i <= 12; i++) {
+    hev__demand part = share_of(d, ldexp(1.0, -i));
+    found = choose(v, &part, sd, id, soc, dt, s, &v->hop, evaluated, n_feasible);
+    if (found) lo = ldexp(1.0, -i), hi = 2.0 * lo;
+  }
+  while (found && hi - lo > 1.0 / 4096.0) { /* bisection to 1/4096 of the demand */
+    double f = 0.5 * (lo + hi);
+    hev__demand part = share_of(d, f);
+    if (choose(v, &part, sd, id, soc, dt, s, &v->hop_try, evaluated, &nf_try)) {
+      lo = f;
+      v->hop = v->hop_try;
+      *n_feasible = nf_try;
+    } else {
+      hi = f;
+    }
+  }
+  *share = lo;
+  return found;
+}
+
 /* One hybrid step: every candidate of every allowed mode, the ECMS choice
  * (eqs. 9-12), the battery's SoC (eq. 8) and the energy totals. */
 static int hybrid_step(struct hev_vehicle *v, const hev__demand *d, double dt, double accel, double slope) {
@@ -277,7 +307,7 @@ static int hybrid_step(struct hev_vehicle *v, const hev__demand *d, double dt, d
     im.start_only_when_forced = 1;
   }
   hev__ice_manage(&im, &sd, &v->ice_state, d->speed_mps, dt, &id);
-  int32_t evaluated = 0, n_feasible = 0, nf_try = 0; /* n_feasible: of the search that chose */
+  int32_t evaluated = 0, n_feasible = 0; /* n_feasible: of the search that chose */
   int found = choose(v, d, &sd, &id, soc, dt, s, &v->hop, &evaluated, &n_feasible);
   if (found && !v->hop.admitted && id.power_min_W > -INFINITY) {
     /* the powertrain cannot take the warm-up demand (a full battery, a
@@ -302,25 +332,26 @@ static int hybrid_step(struct hev_vehicle *v, const hev__demand *d, double dt, d
     hev__demand none = share_of(d, 0.0);
     found = choose(v, &none, &sd, &id, soc, dt, s, &v->hop, &evaluated, &n_feasible);
     deficit = 1;
-    double lo = 0.0, hi = 1.0;
-    /* Coasting impossible (feasibility is not monotone in the share): the
-     * largest of 1/2, 1/4, ... 1/4096 that is feasible. */
-    for (int i = 1; !found && i <= 12; i++) {
-      hev__demand part = share_of(d, ldexp(1.0, -i));
-      found = choose(v, &part, &sd, &id, soc, dt, s, &v->hop, &evaluated, &n_feasible);
-      if (found) lo = ldexp(1.0, -i), hi = 2.0 * lo;
+    double share;
+    found = largest_share(v, d, &sd, &id, soc, dt, s, found, &share, &evaluated, &n_feasible);
+  }
+  if (!found && d->power_W < 0.0 && d->speed_mps > 0.0) {
+    /* Braking, and no candidate takes the whole of it: the regeneration
+     * levels step over the battery's window (a heavy vehicle's braking
+     * against a battery at its lowest SoC: the lowest level leaves the
+     * bus's loads to a battery that cannot give them, the next one charges
+     * beyond its limit). The friction brakes can take any part of a
+     * braking demand: the powertrain takes the largest share it can (to
+     * 1/4096), else none, and the brakes the rest. The vehicle follows the
+     * cycle: no deficit. */
+    double share;
+    found = largest_share(v, d, &sd, &id, soc, dt, s, 0, &share, &evaluated, &n_feasible);
+    if (!found) {
+      hev__demand none = share_of(d, 0.0);
+      found = choose(v, &none, &sd, &id, soc, dt, s, &v->hop, &evaluated, &n_feasible);
     }
-    while (found && hi - lo > 1.0 / 4096.0) { /* bisection to 1/4096 of the demand */
-      double f = 0.5 * (lo + hi);
-      hev__demand part = share_of(d, f);
-      if (choose(v, &part, &sd, &id, soc, dt, s, &v->hop_try, &evaluated, &nf_try)) {
-        lo = f;
-        v->hop = v->hop_try;
-        n_feasible = nf_try;
-      } else {
-        hi = f;
-      }
-    }
+    /* the brakes take the rest of the whole demand: wheel - brake = the demand */
+    if (found) v->hop.brake_power_W = v->hop.wheel_power_W - d->power_W;
   }
   if (!found) /* the battery's window named: the candidates' levels may step over a narrow one */
     return hev__fail(&v->err, HEV_ERR_SIMULATION,

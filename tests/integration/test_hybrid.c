@@ -358,6 +358,61 @@ static void no_operating_point_names_the_window(void **state) {
   hev_context_destroy(ctx);
 }
 
+typedef struct braking {
+  double soc_min, soc; /* soc: at the step's start (the last step's end) */
+  int32_t shared; /* braking steps at soc_min in which the brakes and the battery both take a part */
+  int32_t bad;    /* a braking step with a deficit, or whose parts do not add up */
+} braking;
+
+static int braking_parts(void *user, const hev_state *s) {
+  braking *b = user;
+  double soc0 = b->soc;
+  b->soc = s->soc;
+  if (!(s->wheel_power_W < 0.0 && s->speed_mps > 0.0)) return 0;
+  /* the vehicle follows the cycle while braking: the brakes can take any part */
+  if (s->deficit || !(fabs(s->wheel_power_delivered_W - s->wheel_power_W) <= 1e-9 * fabs(s->wheel_power_W)) ||
+      !(s->brake_power_W >= 0.0))
+    b->bad++;
+  if (soc0 <= b->soc_min + 1e-4 && s->brake_power_W > 0.0 && s->battery_power_W < 0.0) b->shared++;
+  return 0;
+}
+
+/* A 60 t power split (mass_kg's upper end) cannot accelerate as WLTC 3b
+ * asks (deficit steps), which drains its battery to soc_min; braking then
+ * at up to -190 kW, the regeneration levels (a quarter of the demand and
+ * more, or nothing) step over the battery's window: the smallest charges
+ * beyond the battery's 30 kW, none leaves the bus's loads to a battery that
+ * cannot give them. The powertrain then takes the largest share of the
+ * braking it can and the brakes the rest; the run used to stop with "no
+ * operating point" at step 292. */
+static void heavy_braking_shared_with_the_brakes(void **state) {
+  (void)state;
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  hev_spec *s;
+  assert_int_equal(hev_spec_from_preset(ctx, "powersplit-full-hatchback", &s), HEV_OK);
+  assert_int_equal(hev_spec_set(s, "mass_kg", 60000.0), HEV_OK);
+  braking b = {0.0, 0.0, 0, 0};
+  assert_int_equal(hev_spec_get(s, "battery.soc_min", &b.soc_min), HEV_OK);
+  assert_int_equal(hev_spec_get(s, "battery.initial_soc", &b.soc), HEV_OK);
+  hev_vehicle *v;
+  if (hev_vehicle_create(ctx, s, &v)) fail_msg("%s", hev_last_error(ctx));
+  hev_cycle *c;
+  assert_int_equal(hev_cycle_builtin(ctx, "wltc3b", &c), HEV_OK);
+  hev_summary sum;
+  memset(&sum, 0, sizeof sum);
+  sum.struct_size = sizeof sum;
+  if (hev_run(v, c, NULL, &sum, braking_parts, &b)) fail_msg("%s", hev_vehicle_error(v));
+  assert_int_equal(b.bad, 0);
+  assert_true(b.shared > 0);
+  assert_true(sum.trace_deficit_steps > 0); /* it cannot accelerate as asked: reported */
+  assert_true(sum.audit_residual_rel < 1e-9);
+  hev_vehicle_destroy(v);
+  hev_spec_destroy(s);
+  hev_cycle_destroy(c);
+  hev_context_destroy(ctx);
+}
+
 /* A plug-in's charge-depleting run over WLTC 3b three times back to back:
  * from a full battery the vehicle drives electrically, starting its ICE only
  * when the power or the speed needs it, until the SoC comes down to the CS
@@ -598,6 +653,7 @@ int main(void) {
     cmocka_unit_test(braking_at_the_bottom_of_the_window),
     cmocka_unit_test(audit_without_fuel),
     cmocka_unit_test(no_operating_point_names_the_window),
+    cmocka_unit_test(heavy_braking_shared_with_the_brakes),
     cmocka_unit_test(charge_depleting_run),
     cmocka_unit_test(callers_of_older_headers),
   };
