@@ -118,7 +118,8 @@ int hev__vehicle_build_from(struct hev_vehicle *v, const struct hev_spec *s, hev
   pt->thermal.eff_min = hev__spec_num(s, HEV__K_ICE_EFF_MIN);
   pt->thermal.thermostat_C = hev__spec_num(s, HEV__K_ICE_THERMOSTAT);
   pt->thermal.ambient_C = v->ambient_spec_C = hev__spec_num(s, HEV__K_AMBIENT);
-  pt->ice_t0_C = hev__spec_num(s, HEV__K_ICE_T0);
+  /* not given: the run's ambient (a cold start; hev_run_options.ambient_C moves it) */
+  pt->ice_t0_C = s->slot[HEV__K_ICE_T0].set ? hev__spec_num(s, HEV__K_ICE_T0) : NAN;
   hev__thermal_params tp;
   if ((st = hev__spec_thermal_params(s, &tp, err)) || (st = hev__thermal_build(&pt->thermal_net, &tp, err))) return st;
   pt->battery_ea_J_per_mol = 1000.0 * hev__spec_num(s, HEV__K_BAT_EA);

@@ -230,9 +230,9 @@
   NUM(ICEM_WARM_POWER, "ice_manager.warm_up_min_power_fraction", "1", 0.1, 0.0, 1.0, 0, \
       "The warm-up demand: while the ICE warms up (fig. 7) it runs at a brake power of at least this fraction of ice.rated_power_kW (within the power rate limit), so that it warms under load instead of idling (docs/model/control.md section 2; 0.1 is an estimate). 0: none.") \
   NUM(AMBIENT, "ambient_C", "degC", 23.0, -40.0, 60.0, 0, \
-      "Ambient temperature (23 degC: the WLTP test temperature).") \
+      "Ambient temperature (23 degC: the WLTP test temperature), at most ice.thermal.thermostat_C.") \
   NUM(ICE_T0, "ice.initial_temperature_C", "degC", HEV__DERIVED, -40.0, 150.0, 0, \
-      "ICE temperature at the start of a run. Default: ambient_C (a cold start, the WLTP type 1 test).") \
+      "ICE temperature at the start of a run, at most ice.thermal.thermostat_C. Default: the run's ambient (ambient_C, unless the run gives its own: hev_run_options.ambient_C, --ambient; a cold start, the WLTP type 1 test).") \
   NUM(ICE_HEATCAP, "ice.thermal.heat_capacity_kJ_per_K", "kJ/K", 30.0, 1.0, 1000.0, 0, \
       "Heat capacity of the lumped warm-up model of the ICE (docs/model/control.md).") \
   NUM(ICE_HEATFRAC, "ice.thermal.heat_fraction", "1", 0.35, 0.0, 1.0, 0, \

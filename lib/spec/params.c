@@ -206,6 +206,16 @@ static int thermal_valid(const struct hev_spec *s, hev__err *err) {
   int st = hev__spec_thermal_params(s, &p, err);
   if (!st) st = hev__thermal_build(&net, &p, err);
   if (st) return st;
+  /* the lumped ICE model holds the thermostat's temperature at most: a
+   * start or an ambient above it would be clamped, so it is refused (as
+   * hev_run_options' ambient_C and ice_temperature_C are) */
+  double top = hev__spec_num(s, HEV__K_ICE_THERMOSTAT);
+  if (hev__spec_num(s, HEV__K_AMBIENT) > top)
+    return hev__fail(err, HEV_ERR_INCONSISTENT, "ambient_C: %g is above ice.thermal.thermostat_C (%g)",
+                     hev__spec_num(s, HEV__K_AMBIENT), top);
+  if (s->slot[HEV__K_ICE_T0].set && hev__spec_num(s, HEV__K_ICE_T0) > top)
+    return hev__fail(err, HEV_ERR_INCONSISTENT, "ice.initial_temperature_C: %g is above ice.thermal.thermostat_C (%g)",
+                     hev__spec_num(s, HEV__K_ICE_T0), top);
   if (hev__spec_has_battery(s)) return HEV_OK;
   for (int32_t k = 0; k < p.n_links; k++)
     if (p.link_a[k] == HEV__THERMAL_BATTERY || p.link_b[k] == HEV__THERMAL_BATTERY)

@@ -190,6 +190,28 @@ static void ice_start_options(void **state) {
   assert_double_near(s.ambient_C, -7.0, 0.0);
   assert_double_near(s.ice_start_temperature_C, -7.0, 0.0);
   assert_true(s.fuel_g > cold_fuel);
+  double cold7_fuel = s.fuel_g;
+  /* the vehicle's own start, ice.initial_temperature_C not given: its
+   * default is the run's ambient (a cold start), not the vehicle file's
+   * ambient_C (it stayed at 23 degC under -7) */
+  o.ice_start = HEV_ICE_START_VEHICLE;
+  assert_int_equal(hev_run(f.v, c, &o, &s, NULL, NULL), HEV_OK);
+  assert_double_near(s.ice_start_temperature_C, -7.0, 0.0);
+  assert_double_near(s.fuel_g, cold7_fuel, 0.0);
+  {
+    /* given, the vehicle's start stays where it is given */
+    hev_spec *given;
+    hev_vehicle *vg;
+    assert_int_equal(hev_spec_from_preset(f.ctx, "parallel-full-suv", &given), HEV_OK);
+    assert_int_equal(hev_spec_set(given, "ice.initial_temperature_C", 50.0), HEV_OK);
+    assert_int_equal(hev_vehicle_create(f.ctx, given, &vg), HEV_OK);
+    assert_int_equal(hev_run(vg, c, &o, &s, NULL, NULL), HEV_OK);
+    assert_double_near(s.ice_start_temperature_C, 50.0, 0.0);
+    assert_double_near(s.ambient_C, -7.0, 0.0);
+    hev_vehicle_destroy(vg);
+    hev_spec_destroy(given);
+  }
+  o.ice_start = HEV_ICE_START_COLD;
   o.ambient_C = 70.0;
   assert_int_equal(hev_run(f.v, c, &o, &s, NULL, NULL), HEV_ERR_RANGE);
   CONTAINS(hev_vehicle_error(f.v), "ambient_C: must be within [-40, 60] degC, or below -273.15 for the vehicle's, got 70");

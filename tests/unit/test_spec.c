@@ -125,6 +125,15 @@ static void rules_between_keys(void **state) {
   CONTAINS(hev_last_error(ctx), "ice.idle_speed_rpm: must be below ice.rated_speed_rpm (2500), got 2900");
   assert_int_equal(hev_spec_from_json(ctx, "{\"gearbox\": {\"ratios\": [3, 3.5]}}", &s), HEV_ERR_INCONSISTENT);
   CONTAINS(hev_last_error(ctx), "gearbox.ratios: must be strictly decreasing, element 1 is 3.5 after 3");
+  /* the lumped ICE model holds the thermostat's temperature at most: above
+   * it a start or an ambient would be clamped, so they are refused */
+  assert_int_equal(hev_spec_from_json(ctx, "{\"ice\": {\"initial_temperature_C\": 120}}", &s), HEV_ERR_INCONSISTENT);
+  CONTAINS(hev_last_error(ctx), "ice.initial_temperature_C: 120 is above ice.thermal.thermostat_C (90)");
+  assert_int_equal(hev_spec_from_json(ctx, "{\"ambient_C\": 40, \"ice\": {\"thermal\": {\"thermostat_C\": 30}}}", &s),
+                   HEV_ERR_INCONSISTENT);
+  CONTAINS(hev_last_error(ctx), "ambient_C: 40 is above ice.thermal.thermostat_C (30)");
+  assert_int_equal(hev_spec_from_json(ctx, "{\"ice\": {\"initial_temperature_C\": 90}}", &s), HEV_OK); /* at it */
+  hev_spec_destroy(s);
   assert_int_equal(hev_spec_from_json(ctx, "{\"ice\": {\"fuel_map\": {\"speed_rpm\": [1000, 2000]}}}", &s),
                    HEV_ERR_INCONSISTENT);
   CONTAINS(hev_last_error(ctx), "give all three or none (1 given)");
