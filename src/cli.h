@@ -115,7 +115,9 @@ double field_value(const void *base, const summary_field *f);
 const summary_field *fields_nonfinite(const void *base, const summary_field *f, size_t n);
 
 /* Run results (output_json.c, output_text.c). */
-void write_summary_text(FILE *out, const hev_summary *s, const char *vehicle, const char *cycle);
+/* charge_depleting: the run was asked for with --cd (its split is printed) */
+void write_summary_text(FILE *out, const hev_summary *s, const char *vehicle, const char *cycle,
+                        int charge_depleting);
 /* With the run's phases (n of them; n = 0 prints none). */
 void write_run_json(FILE *out, const hev_summary *s, const hev_phase_result *ph, int32_t n, const char *vehicle,
                     const char *cycle);

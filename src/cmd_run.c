@@ -201,7 +201,7 @@ static int simulate_with(const run_args *a, hev_vehicle *veh, const hev_cycle *c
   if (a->json)
     write_run_json(stdout, sum, ph, sum->n_phases, vehicle_label, a->cycle);
   else {
-    write_summary_text(stdout, sum, vehicle_label, a->cycle);
+    write_summary_text(stdout, sum, vehicle_label, a->cycle, opts_p && opts_p->charge_depleting);
     if (sum->n_phases > 1) write_phases_text(stdout, ph, sum->n_phases);
   }
 

@@ -21,7 +21,19 @@ static void line(FILE *out, const char *label, double value, int digits, const c
   fputc('\n', out);
 }
 
-void write_summary_text(FILE *out, const hev_summary *s, const char *vehicle, const char *cycle) {
+static const char *cs_status_text(int32_t status) {
+  switch (status) {
+  case HEV_CS_BALANCED: return "balanced";
+  case HEV_CS_ALWAYS_CHARGES: return "not balanced: charges at every s";
+  case HEV_CS_ALWAYS_DISCHARGES: return "not balanced: discharges at every s";
+  case HEV_CS_JUMP: return "not balanced: delta SOC jumps across the tolerance";
+  case HEV_CS_UNCONVERGED: return "not balanced: out of runs";
+  default: return "off";
+  }
+}
+
+void write_summary_text(FILE *out, const hev_summary *s, const char *vehicle, const char *cycle,
+                        int charge_depleting) {
   line_text(out, "vehicle", vehicle);
   line_text(out, "cycle", cycle);
   line(out, "distance", s->distance_km, 3, "km");
@@ -45,6 +57,22 @@ void write_summary_text(FILE *out, const hev_summary *s, const char *vehicle, co
   line(out, "gear shifts", s->gear_shifts, 0, "");
   line(out, "deficit steps", s->trace_deficit_steps, 0, "");
   line(out, "audit residual", s->audit_residual_rel, -3, "");
+  if (s->cs_runs > 0) { /* --cs: the search's outcome (its warnings say why when it did not balance) */
+    line(out, "s_const", s->s_const, -6, "");
+    line(out, "delta SOC", s->delta_soc, 5, "");
+    line(out, "CS search runs", s->cs_runs, 0, "");
+    line_text(out, "CS status", cs_status_text(s->cs_status));
+  }
+  if (charge_depleting) { /* --cd: the run split where the SoC reached the CS level */
+    line(out, "CD range", s->cd_range_km, 3, s->cd_reached_cs_level ? "km (to the CS level)" : "km (CS level not reached)");
+    line(out, "CD CO2", s->cd_co2_g, 1, "g");
+    line(out, "CD battery dE", s->cd_delta_e_reess_Wh, 1, "Wh");
+    if (s->cd_reached_cs_level) {
+      line(out, "CS part distance", s->cs_part_distance_km, 3, "km");
+      line(out, "CS part CO2", s->cs_part_co2_g, 1, "g");
+      line(out, "CS part battery dE", s->cs_part_delta_e_reess_Wh, 1, "Wh");
+    }
+  }
 }
 
 void write_phases_text(FILE *out, const hev_phase_result *ph, int32_t n) {

@@ -36,6 +36,19 @@ foreach(line IN LISTS lines)
   endif()
 endforeach()
 
+# --cs and --cd add their outcome to the summary, as --json has it.
+hev_exec(cs 0 run --preset parallel-full-suv --cycle us06 --cs)
+hev_exec(csj 0 run --preset parallel-full-suv --cycle us06 --cs --json)
+string(REGEX MATCH "\"cs_runs\": ([0-9]+)" _ "${csj_out}")
+hev_matches("run --cs" "${cs_out}" "\ns_const +[0-9.]+\ndelta SOC +[-0-9.]+\nCS search runs +${CMAKE_MATCH_1}\nCS status +balanced\n")
+hev_exec(cd 0 run --preset parallel-phev-suv --cd --repeat 3)
+hev_matches("run --cd" "${cd_out}" "\nCD range +[0-9.]+ km \\(to the CS level\\)\nCD CO2 +[0-9.]+ g\nCD battery dE +-[0-9.]+ Wh\n")
+hev_matches("run --cd" "${cd_out}" "\nCS part distance +[0-9.]+ km\nCS part CO2 +[0-9.]+ g\nCS part battery dE +[-0-9.]+ Wh\n")
+hev_exec(plain 0 run --preset parallel-full-suv --cycle us06)
+if(plain_out MATCHES "s_const|CD range")
+  message(SEND_ERROR "run: a plain run prints the search's or the split's lines:\n${plain_out}")
+endif()
+
 # A vehicle that cannot follow the cycle: results, a one-line warning, status 0.
 hev_exec(w 0 run --set ice.rated_power_kW=20 --json)
 hev_json_number(deficit "${w_out}" trace_deficit_steps)
