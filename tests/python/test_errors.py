@@ -292,3 +292,53 @@ def test_exact_numbers_of_any_kind_are_taken():
     a = hevsim.run("powersplit-full-hatchback", "nedc", initial_soc=Decimal("0.55")).summary
     b = hevsim.run("powersplit-full-hatchback", "nedc", initial_soc=Fraction(11, 20)).summary
     assert a["soc_start"] == b["soc_start"] == 0.55
+
+
+def test_procedure_options_refuse_the_c_sentinels():
+    # hev_procedure_options reads 0 or below as "the default": in Python leaving the option out says that
+    cases = [("rcb_efficiency", -1, "0.67"), ("rcb_efficiency", 0.0, "0.67"), ("rcb_efficiency", 0.05, "0.67"),
+             ("rcb_soc_step", 0.0, "0.05"), ("rcb_soc_step", -0.1, "0.05"), ("cs_tolerance", 0, "0.0005"),
+             ("cs_tolerance", 0.5, "0.0005"), ("max_cd_cycles", 0, "64"), ("max_cd_cycles", -1, "64"),
+             ("max_cd_cycles", 2**32 + 8, "64")]
+    for name, value, default in cases:
+        with pytest.raises(hevsim.OutOfRange, match=rf"^{name}: must be within \S+ \S+ \(leave it out for "
+                                                     rf"{default}\), got {value}$"):
+            hevsim.run("powersplit-full-hatchback", procedure="wltp", **{name: value})
+    with pytest.raises(hevsim.OutOfRange, match=r"^rcb_efficiency: must be within \[0\.1, 1\] .*, got nan$"):
+        hevsim.run("powersplit-full-hatchback", procedure="wltp", rcb_efficiency=float("nan"))
+    with hevsim.Vehicle("parallel-phev-suv") as car:
+        with pytest.raises(hevsim.OutOfRange, match=r"^max_cd_cycles: must be within \[1, 1000\] "):
+            car.procedure("phev-wltp", max_cd_cycles=0)
+
+
+def test_calibration_options_refuse_the_c_sentinels():
+    # hev_ice_fit_options / hev_battery_fit_options read 0 (node counts) or below 0 as "the default"
+    import math
+    speed, torque, fuel = [], [], []
+    for rpm in range(1000, 5001, 250):  # enough samples for the default grid: only the options are wrong
+        for t in range(10, 141, 10):
+            speed.append(rpm)
+            torque.append(t)
+            fuel.append(0.15 + t * rpm * 2 * math.pi / 60 / (0.32 * 43000))
+    ice = [("n_speed", 0, r"\[2, 64\]", "10"), ("n_torque", -3, r"\[2, 64\]", "10"),
+           ("n_speed", 2**32 + 8, r"\[2, 64\]", "10"), ("smoothness", -1, r"\(0, 1e6\)", "0.001"),
+           ("smoothness", 0.0, r"\(0, 1e6\)", "0.001"), ("smoothness", 1e6, r"\(0, 1e6\)", "0.001")]
+    with hevsim.Spec.from_preset("conventional") as spec:
+        before = spec["ice.fuel_map.fuel_g_per_s"]
+        for name, value, text, default in ice:
+            with pytest.raises(hevsim.OutOfRange, match=rf"^{name}: must be within {text} \(leave it out for "
+                                                         rf"{default}\), got {value}$"):
+                spec.calibrate_ice_map(speed, torque, fuel, **{name: value})
+        with pytest.raises(hevsim.WrongType, match=r"^n_speed: must be a whole number, got 'ten'$"):
+            spec.calibrate_ice_map(speed, torque, fuel, n_speed="ten")
+        assert spec["ice.fuel_map.fuel_g_per_s"] == before  # nothing fitted
+    battery = [("n_soc", 0, r"\[2, 101\]", "11"), ("initial_soc", -1.0, r"\[0, 1\]", "battery.initial_soc"),
+               ("initial_soc", 1.5, r"\[0, 1\]", "battery.initial_soc"), ("smoothness", 0, r"\(0, 1e6\)", "0.001")]
+    t = [float(k) for k in range(50)]
+    current = [20.0 if k % 10 < 5 else -10.0 for k in range(50)]
+    voltage = [200.0 - 0.1 * c for c in current]
+    with hevsim.Spec.from_preset("powersplit-full-hatchback") as spec:
+        for name, value, text, default in battery:
+            with pytest.raises(hevsim.OutOfRange, match=rf"^{name}: must be within {text} \(leave it out for "
+                                                         rf"{default}\), got {value}$"):
+                spec.calibrate_battery(t, current, voltage, **{name: value})

@@ -5,7 +5,8 @@ import ctypes
 from . import _fields, _lib
 from ._handle import Owned
 from .cycle import Cycle
-from .errors import InvalidArgument, OutOfRange, WrongType, c_text, check
+from ._numbers import Range, number, option
+from .errors import InvalidArgument, OutOfRange, c_text, check
 from .spec import Spec
 
 try:
@@ -37,36 +38,40 @@ def _unknown_options(options, allowed, what):
                               f"(allowed: {', '.join(allowed)})")
 
 
-def _float(name, value):
-    if isinstance(value, bool) or not isinstance(value, (int, float)) and not hasattr(value, "__float__"):
-        raise WrongType(f"{name}: must be a number, got {value!r}")
-    return float(value)  # the library checks the range, and says so
-
-
-def _int(name, value):
-    if isinstance(value, bool) or not isinstance(value, int) and not hasattr(value, "__index__"):
-        raise WrongType(f"{name}: must be a whole number, got {value!r}")
-    return max(-2**31, min(2**31 - 1, int(value)))  # out of range: the library says so, with the value
-
-
+_VEHICLES = "the vehicle's"
 #: the ranges of run options given as numbers; the C library reads a value
 #: outside some of them as "the vehicle's" (its HEV_RUN_OPTIONS_INIT
 #: sentinels), while here leaving the option out (or None) says that
-_RUN_RANGES = {"initial_soc": (0.0, 1.0, "[0, 1]"), "ambient_C": (-40.0, 60.0, "[-40, 60] degC"),
-               "repeat": (1, 1000, "[1, 1000]"), "substeps": (1, 1000, "[1, 1000]")}
+_RUN_RANGES = {"initial_soc": Range(0.0, 1.0, "[0, 1]", _VEHICLES),
+               "ambient_C": Range(-40.0, 60.0, "[-40, 60] degC", _VEHICLES),
+               "repeat": Range(1, 1000, "[1, 1000]", _VEHICLES), "substeps": Range(1, 1000, "[1, 1000]", _VEHICLES)}
+_RUN_INTEGERS = ("repeat", "substeps")
 _RUN_POSITIVE = ("s_const", "cs_tolerance")
 
 
 def _run_number(name, value):
-    x = _int(name, value) if name in ("repeat", "substeps") else _float(name, value)
     if name in _RUN_RANGES:
-        lo, hi, text = _RUN_RANGES[name]
-        clamped = name in ("repeat", "substeps") and x != int(value)  # a whole number clamped on the way
-        if not lo <= x <= hi or clamped:
-            raise OutOfRange(f"{name}: must be within {text} (leave it out for the vehicle's), got {value!r}")
-    elif name in _RUN_POSITIVE and not x > 0.0:
+        return option(name, value, _RUN_RANGES[name], integer=name in _RUN_INTEGERS)
+    x = number(name, value)
+    if name in _RUN_POSITIVE and not x > 0.0:
         raise OutOfRange(f"{name}: must be > 0 (leave it out for the vehicle's), got {value!r}")
     return x
+
+
+#: the ranges of procedure options (hev_procedure_options): the C library reads 0 or below as its
+#: default, which here is leaving the option out (or None)
+_PROCEDURE_RANGES = {"rcb_efficiency": Range(0.1, 1.0, "[0.1, 1]", "0.67"),
+                     "rcb_soc_step": Range(0.0, 0.5, "(0, 0.5]", "0.05", lo_open=True),
+                     "cs_tolerance": Range(0.0, 0.5, "(0, 0.5)", "0.0005", lo_open=True, hi_open=True),
+                     "max_cd_cycles": Range(1, 1000, "[1, 1000]", "64")}
+
+
+def _procedure_options(options):
+    o = _lib.procedure_options_init()
+    for name, value in options.items():
+        if value is not None:
+            setattr(o, name, option(name, value, _PROCEDURE_RANGES[name], integer=name == "max_cd_cycles"))
+    return o
 
 
 def _run_options(cs, cd, options):
@@ -80,7 +85,7 @@ def _run_options(cs, cd, options):
     if isinstance(ice_start, str):
         o.ice_start = _choice("ice_start", ice_start, _ICE_STARTS)
     elif ice_start is not None:  # a temperature
-        o.ice_start, o.ice_temperature_C = _lib.HEV_ICE_START_GIVEN, _float("ice_start", ice_start)
+        o.ice_start, o.ice_temperature_C = _lib.HEV_ICE_START_GIVEN, number("ice_start", ice_start)
     if "integrator" in given:
         o.integrator = _choice("integrator", given.pop("integrator"), _INTEGRATORS)
     if "ice_temperature_C" in given:
@@ -327,16 +332,13 @@ class Vehicle(Owned):
         st = _lib.lib.hev_procedure_from_name(c_text("procedure", str(name)), ctypes.byref(p))
         if st != _lib.HEV_OK:
             raise InvalidArgument(f"procedure: must be one of {', '.join(procedures())}, got {name!r}")
+        o = _procedure_options(options)
+        o.procedure = p.value
         owned = cycle is not None and not isinstance(cycle, Cycle)
         cyc = Cycle.of(cycle) if cycle is not None else None
         try:
-            o = _lib.procedure_options_init()
-            o.procedure = p.value
             o.cycle = ctypes.cast(cyc._handle(), ctypes.c_void_p) if cyc is not None else None
-            for key, value in options.items():
-                if value is not None:
-                    setattr(o, key, _int(key, value) if key == "max_cd_cycles" else _float(key, value))
-            capacity = (o.max_cd_cycles if 0 < o.max_cd_cycles <= 1000 else 64) * 8
+            capacity = (o.max_cd_cycles or 64) * 8
             while True:
                 phases = _phase_buffer(capacity)
                 o.phases, o.phase_capacity = phases, capacity
@@ -369,7 +371,7 @@ class Vehicle(Owned):
     def step(self, dt_s, speed_mps, accel_mps2=0.0, slope_percent=0.0):
         """Simulate one step (hev_step); returns the state after it as a dict of trace columns."""
         values = dict(dt_s=dt_s, speed_mps=speed_mps, accel_mps2=accel_mps2, slope_percent=slope_percent)
-        inp = _lib.new(_lib.hev_step_input, **{k: _float(k, v) for k, v in values.items()})
+        inp = _lib.new(_lib.hev_step_input, **{k: number(k, v) for k, v in values.items()})
         s = _lib.new(_lib.hev_state)
         check(_lib.lib.hev_step(self._handle(), ctypes.byref(inp), ctypes.byref(s)), self._error)
         return _state_row(s)

@@ -6,6 +6,7 @@ from collections import namedtuple
 
 from . import _lib
 from ._handle import Owned
+from ._numbers import Range, option
 from .errors import InvalidArgument, OutOfRange, UnknownKey, WrongType, c_text, check
 
 _TYPES = {_lib.HEV_PARAM_NUMBER: "number", _lib.HEV_PARAM_CHOICE: "choice", _lib.HEV_PARAM_STRING: "string",
@@ -213,29 +214,33 @@ class Spec(Owned):
 
     # -- calibration -------------------------------------------------------
 
-    def calibrate_ice_map(self, speed_rpm, torque_Nm, fuel_g_per_s, n_speed=0, n_torque=0, smoothness=0.0):
+    def calibrate_ice_map(self, speed_rpm, torque_Nm, fuel_g_per_s, n_speed=None, n_torque=None, smoothness=None):
         """Fit the fuel map to measured samples (hev_calibrate_ice_map); sets ice.fuel_map.*.
+        n_speed, n_torque: grid nodes, 2..64 (None: 10); smoothness: > 0 and below 1e6 (None: 0.001).
         Returns the fit report as a dict (n_samples, rms_residual, r_squared, ...)."""
+        opts = _lib.new(_lib.hev_ice_fit_options)
+        _fit_options(opts, n_speed=n_speed, n_torque=n_torque, smoothness=smoothness)
         cols = [_doubles(c, name) for c, name in ((speed_rpm, "speed_rpm"), (torque_Nm, "torque_Nm"),
                                                   (fuel_g_per_s, "fuel_g_per_s"))]
         n = _same_length(cols)
-        opts = _lib.new(_lib.hev_ice_fit_options, n_speed=n_speed, n_torque=n_torque, smoothness=smoothness)
         report = _lib.new(_lib.hev_fit_report)
         self._check(_lib.lib.hev_calibrate_ice_map(self._handle(), n, cols[0][0], cols[1][0], cols[2][0],
                                                    ctypes.byref(opts), ctypes.byref(report)))
         return _report(report)
 
-    def calibrate_battery(self, time_s, current_A, voltage_V, soc=None, n_soc=0, initial_soc=-1.0,
-                          smoothness=0.0):
+    def calibrate_battery(self, time_s, current_A, voltage_V, soc=None, n_soc=None, initial_soc=None,
+                          smoothness=None):
         """Fit the battery's OCV and R0 curves to a time series (hev_calibrate_battery).
+        n_soc: SoC nodes, 2..101 (None: 11); initial_soc: the SoC at the first sample without a measured
+        soc, 0..1 (None: battery.initial_soc); smoothness: > 0 and below 1e6 (None: 0.001).
         Returns the fit report as a dict."""
+        opts = _lib.battery_fit_options_init()
+        _fit_options(opts, n_soc=n_soc, initial_soc=initial_soc, smoothness=smoothness)
         cols = [_doubles(c, name) for c, name in ((time_s, "time_s"), (current_A, "current_A"),
                                                   (voltage_V, "voltage_V"))]
         if soc is not None:
             cols.append(_doubles(soc, "soc"))
         n = _same_length(cols)
-        opts = _lib.battery_fit_options_init()
-        opts.n_soc, opts.initial_soc, opts.smoothness = n_soc, initial_soc, smoothness
         report = _lib.new(_lib.hev_fit_report)
         soc_buf = cols[3][0] if soc is not None else None
         self._check(_lib.lib.hev_calibrate_battery(self._handle(), n, cols[0][0], cols[1][0], cols[2][0], soc_buf,
@@ -245,6 +250,21 @@ class Spec(Owned):
     def __repr__(self):
         state = "closed" if self.closed else (self.label or "from JSON")
         return f"<hevsim.Spec {state}>"
+
+
+#: the ranges of the fits' options (hev_ice_fit_options, hev_battery_fit_options): the C library reads
+#: 0 (the node counts) or below 0 (initial_soc, smoothness) as its default, which here is leaving the
+#: option out (or None)
+_FIT_RANGES = {"n_speed": Range(2, 64, "[2, 64]", "10"), "n_torque": Range(2, 64, "[2, 64]", "10"),
+               "n_soc": Range(2, 101, "[2, 101]", "11"),
+               "initial_soc": Range(0.0, 1.0, "[0, 1]", "battery.initial_soc"),
+               "smoothness": Range(0.0, 1e6, "(0, 1e6)", "0.001", lo_open=True, hi_open=True)}
+
+
+def _fit_options(opts, **options):
+    for name, value in options.items():
+        if value is not None:
+            setattr(opts, name, option(name, value, _FIT_RANGES[name], integer=name.startswith("n_")))
 
 
 def _is_scalar(value):
