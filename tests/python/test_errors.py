@@ -342,3 +342,61 @@ def test_calibration_options_refuse_the_c_sentinels():
             with pytest.raises(hevsim.OutOfRange, match=rf"^{name}: must be within {text} \(leave it out for "
                                                          rf"{default}\), got {value}$"):
                 spec.calibrate_battery(t, current, voltage, **{name: value})
+
+
+def test_arguments_of_the_wrong_kind_are_wrong_type_not_builtin_errors():
+    # WrongType is a TypeError too: `except TypeError` still catches these
+    cases = [
+        (lambda: hevsim.Cycle.from_arrays(None, None),
+         r"^Cycle\.from_arrays: t must be a sequence of numbers, got None$"),
+        (lambda: hevsim.Cycle.from_arrays([0, 1], None),
+         r"^Cycle\.from_arrays: v must be a sequence of numbers, got None$"),
+        (lambda: hevsim.Spec.from_file(None), r"^Spec\.from_file: a path is a str or os\.PathLike, got None$"),
+        (lambda: hevsim.Cycle.from_csv(5), r"^Cycle\.from_csv: a path is a str or os\.PathLike, got 5$"),
+        (lambda: hevsim.Spec.from_preset("conventional").update(5),
+         r"^Spec\.update: values must be a mapping or \(key, value\) pairs, got 5$"),
+        (lambda: hevsim.Spec.from_preset("conventional").update([("mass_kg", 1, 2)]),
+         r"^Spec\.update: values must be a mapping or \(key, value\) pairs, got \[\('mass_kg', 1, 2\)\]$"),
+        (lambda: hevsim.run("conventional", "nedc", initial_soc=[0.5, 0.6]), r"^initial_soc: must be a number, got"),
+    ]
+    try:
+        import numpy
+        cases.append((lambda: hevsim.run("conventional", "nedc", initial_soc=numpy.array([0.5, 0.6])),
+                      r"^initial_soc: must be a number, got array\(\[0\.5, 0\.6\]\) \("))
+    except ImportError:
+        pass
+    for call, message in cases:
+        with pytest.raises(hevsim.WrongType, match=message) as e:
+            call()
+        assert isinstance(e.value, TypeError) and e.value.status == _lib.HEV_ERR_TYPE
+    assert hevsim.Cycle.from_arrays([0, 1, 2], [0, 1, 0], slope=None).info()["n_samples"] == 3  # slope may be None
+
+
+def test_numbers_too_large_for_a_float_are_out_of_range_not_overflow_error():
+    from fractions import Fraction
+    huge = 10**400
+    cases = [
+        (lambda: hevsim.run("powersplit-full-hatchback", "nedc", initial_soc=huge),
+         r"^initial_soc: too large for a number, got an integer of 401 digits$"),
+        (lambda: hevsim.run("conventional", "nedc", ice_start=huge),
+         r"^ice_start: too large for a number, got an integer of 401 digits$"),
+        (lambda: hevsim.run("powersplit-full-hatchback", "nedc", initial_soc=Fraction(huge)),
+         r"^initial_soc: too large for a number, got Fraction\(1000"),
+        (lambda: hevsim.Vehicle("conventional").step(huge, 1),
+         r"^dt_s: too large for a number, got an integer of 401 digits$"),
+        (lambda: hevsim.Vehicle("conventional").step(1.0, -huge),
+         r"^speed_mps: too large for a number, got an integer of 401 digits$"),
+        (lambda: hevsim.Vehicle("powersplit-full-hatchback").reset(initial_soc=huge),
+         r"^initial_soc: too large for a number, got an integer of 401 digits$"),
+        # beyond the digits str() converts (sys.get_int_max_str_digits), the message still says how many
+        (lambda: hevsim.Spec.from_preset("conventional").__setitem__("mass_kg", 10**5000),
+         r"^mass_kg: too large for a number, got an integer of 5001 digits$"),
+        (lambda: hevsim.run("conventional", "nedc", repeat=10**5000),
+         r"^repeat: must be within \[1, 1000\] \(leave it out for the vehicle's\), got an integer of 5001 digits$"),
+    ]
+    for call, message in cases:
+        with pytest.raises(hevsim.OutOfRange, match=message) as e:
+            call()
+        assert isinstance(e.value, ValueError)
+    from hevsim._numbers import digits
+    assert [digits(n) for n in (0, 9, 10, 99, 100, 10**400 - 1, 10**400)] == [1, 1, 2, 2, 3, 400, 401]

@@ -117,3 +117,19 @@ def test_ctrl_c_stops_the_fleet():
     # the whole run, and Python's own handler alone would raise only at its end
     assert time.monotonic() - t0 < 0.6 * whole
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # the handler given back
+
+
+def test_arguments_of_the_wrong_kind_are_wrong_type():
+    cases = [
+        (lambda: hevsim.fleet(5, cycles=["udds"]), r"^rows: a sequence of dicts with 'id' and 'base', got 5$"),
+        (lambda: hevsim.fleet(None, cycles=["udds"]), r"^rows: a sequence of dicts with 'id' and 'base', got None$"),
+        (lambda: hevsim.fleet(ROWS, cycles=5), r"^cycles: a list of str, got 5$"),
+        (lambda: hevsim.fleet(ROWS, procedures=None, cycles=["udds"]), r"^procedures: a list of str, got None$"),
+    ]
+    for call, message in cases:
+        with pytest.raises(hevsim.WrongType, match=message) as e:
+            call()
+        assert isinstance(e.value, TypeError)
+    with pytest.raises(hevsim.OutOfRange, match=r"^jobs: must be within \[0, 1024\] \(0: the default\), "
+                                                r"got an integer of 5001 digits$"):
+        hevsim.fleet(ROWS, cycles=["udds"], jobs=10**5000)

@@ -33,9 +33,12 @@ class Owned:
         return cls._make(name, fn, c_text(f"the {what} name", name))
 
     @classmethod
-    def _from_path(cls, path, fn):
-        """_make from a file's path (str or os.PathLike)."""
-        path = os.fspath(path)
+    def _from_path(cls, what, path, fn):
+        """_make from a file's path (str, bytes or os.PathLike); what: the method, as messages name it."""
+        try:
+            path = os.fspath(path)
+        except TypeError:
+            raise WrongType(f"{what}: a path is a str or os.PathLike, got {path!r}") from None
         return cls._make(str(path), fn, c_path(path))
 
     def _new_context(self):

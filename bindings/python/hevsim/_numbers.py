@@ -8,17 +8,46 @@ an option out (or None) says "the default" in Python.
 from .errors import OutOfRange, WrongType
 
 
+def digits(n):
+    """The decimal digits of the int n, also beyond the digits str() converts (sys.get_int_max_str_digits)."""
+    n = abs(int(n))
+    d = max(1, int((n.bit_length() - 1) * 0.30102999566398120) + 1)  # 10 ** (d - 1) <= n, or n < 10
+    while n >= 10 ** d:
+        d += 1
+    return d
+
+
+def shown(value):
+    """value as a message quotes it: its repr, an int too long for one by its number of digits."""
+    try:
+        return repr(value)
+    except ValueError:  # an int beyond sys.get_int_max_str_digits
+        return f"an integer of {digits(value)} digits"
+
+
+def too_large(name, value):
+    """The OutOfRange for a number float() cannot hold (an int or Fraction beyond 1.8e308)."""
+    what = f"an integer of {digits(value)} digits" if hasattr(value, "__index__") else shown(value)
+    return OutOfRange(f"{name}: too large for a number, got {what}")
+
+
 def number(name, value):
-    """value (an int, float, Decimal, Fraction, numpy scalar, ...) as a float; bools refused."""
+    """value (an int, float, Decimal, Fraction, numpy scalar, ...) as a float; bools refused, an int
+    too large for a float refused (OutOfRange), not made inf."""
     if isinstance(value, bool) or not isinstance(value, (int, float)) and not hasattr(value, "__float__"):
-        raise WrongType(f"{name}: must be a number, got {value!r}")
-    return float(value)
+        raise WrongType(f"{name}: must be a number, got {shown(value)}")
+    try:
+        return float(value)
+    except OverflowError:
+        raise too_large(name, value) from None
+    except (TypeError, ValueError) as e:  # a __float__ that refuses (a numpy array of several elements)
+        raise WrongType(f"{name}: must be a number, got {shown(value)} ({e})") from None
 
 
 def whole(name, value):
     """value (an int, numpy integer, anything with __index__) as an int; bools and floats refused."""
     if isinstance(value, bool) or not isinstance(value, int) and not hasattr(value, "__index__"):
-        raise WrongType(f"{name}: must be a whole number, got {value!r}")
+        raise WrongType(f"{name}: must be a whole number, got {shown(value)}")
     return int(value)
 
 
@@ -41,5 +70,5 @@ def option(name, value, rng, integer=False):
     option, the range, what leaving it out gives, and the value as it was given."""
     x = whole(name, value) if integer else number(name, value)
     if not rng.holds(x):
-        raise OutOfRange(f"{name}: must be within {rng.text} (leave it out for {rng.default}), got {value!r}")
+        raise OutOfRange(f"{name}: must be within {rng.text} (leave it out for {rng.default}), got {shown(value)}")
     return x

@@ -18,10 +18,10 @@ def cycles():
     return [_lib.text(_lib.lib.hev_cycle_builtin_name(i)) for i in range(_lib.lib.hev_cycle_builtin_count())]
 
 
-def _doubles(values, what):
-    if values is None:
+def _doubles(values, what, optional=False):
+    if values is None and optional:
         return None, None
-    if isinstance(values, (str, bytes, bytearray)):  # sequences of characters or codes, never of samples
+    if values is None or isinstance(values, (str, bytes, bytearray)):  # characters or codes, never samples
         raise WrongType(f"Cycle.from_arrays: {what} must be a sequence of numbers, got {values!r}")
     try:
         seq = [float(v) for v in values]
@@ -52,7 +52,7 @@ class Cycle(Owned):
     def from_csv(cls, path):
         """A cycle from a CSV file with a header row (docs/cycles.md); FileError, ParseError or
         CycleError name the file, line and column."""
-        return cls._from_path(path, _lib.lib.hev_cycle_from_csv)
+        return cls._from_path("Cycle.from_csv", path, _lib.lib.hev_cycle_from_csv)
 
     @classmethod
     def from_arrays(cls, t, v, slope=None, name=None):
@@ -60,7 +60,7 @@ class Cycle(Owned):
         The arrays are copied. CycleError names the sample that breaks a rule."""
         tb, nt = _doubles(t, "t")
         vb, nv = _doubles(v, "v")
-        sb, ns = _doubles(slope, "slope")
+        sb, ns = _doubles(slope, "slope", optional=True)
         if nt != nv or (ns is not None and ns != nt):
             lengths = f"t has {nt}, v has {nv}" + (f", slope has {ns}" if ns is not None else "")
             raise InvalidArgument(f"Cycle.from_arrays: the arrays differ in length ({lengths} samples)")

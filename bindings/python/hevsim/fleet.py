@@ -15,6 +15,7 @@ import tempfile
 import threading
 
 from . import _lib
+from ._numbers import shown
 from .errors import OutOfRange, WrongType, c_path, c_text, check
 
 
@@ -36,7 +37,10 @@ def _value(text):
 def _strings(name, values):
     if isinstance(values, str):
         values = [values]
-    values = list(values)
+    try:
+        values = list(values)
+    except TypeError:  # not iterable (None, a number)
+        raise WrongType(f"{name}: a list of str, got {values!r}") from None
     if not all(isinstance(v, str) for v in values):
         raise WrongType(f"{name}: a list of str, got {values!r}")
     return values
@@ -57,14 +61,16 @@ def _cell(value, where):
 
 def _count(name, value, hi):
     if isinstance(value, bool) or not isinstance(value, int) and not hasattr(value, "__index__"):
-        raise WrongType(f"{name}: must be a whole number, got {value!r}")
+        raise WrongType(f"{name}: must be a whole number, got {shown(value)}")
     if not 0 <= int(value) <= hi:
-        raise OutOfRange(f"{name}: must be within [0, {hi}] (0: the default), got {value!r}")
+        raise OutOfRange(f"{name}: must be within [0, {hi}] (0: the default), got {shown(value)}")
     return int(value)
 
 
 def _write_rows(path, rows):
     """The fleet CSV of rows (dicts with 'id', 'base' and parameter keys), quoted by the csv module."""
+    if isinstance(rows, (str, bytes, bytearray, dict)) or not hasattr(rows, "__iter__"):
+        raise WrongType(f"rows: a sequence of dicts with 'id' and 'base', got {rows!r}")
     keys = []
     for i, row in enumerate(rows):
         if not isinstance(row, dict) or "id" not in row or "base" not in row:

@@ -6,7 +6,7 @@ from collections import namedtuple
 
 from . import _lib
 from ._handle import Owned
-from ._numbers import Range, option
+from ._numbers import Range, option, too_large
 from .errors import InvalidArgument, OutOfRange, UnknownKey, WrongType, c_text, check
 
 _TYPES = {_lib.HEV_PARAM_NUMBER: "number", _lib.HEV_PARAM_CHOICE: "choice", _lib.HEV_PARAM_STRING: "string",
@@ -109,7 +109,7 @@ class Spec(Owned):
     @classmethod
     def from_file(cls, path):
         """A vehicle file (JSON, docs/vehicle-file.md); FileError, ParseError (line and column), ..."""
-        return cls._from_path(path, _lib.lib.hev_spec_from_file)
+        return cls._from_path("Spec.from_file", path, _lib.lib.hev_spec_from_file)
 
     @classmethod
     def from_json(cls, text):
@@ -169,8 +169,7 @@ class Spec(Owned):
             try:
                 x = float(value)
             except OverflowError:
-                raise OutOfRange(f"{key}: too large for a number, got an integer of {len(str(abs(int(value))))} "
-                                 "digits") from None
+                raise too_large(key, value) from None
             self._check(_lib.lib.hev_spec_set(h, k, x))
         else:
             buf, n = _doubles(value, key)
@@ -209,7 +208,11 @@ class Spec(Owned):
 
     def update(self, values=(), **kwargs):
         """Set several keys: spec.update({"mass_kg": 1600, "roadload.f0_N": 130})."""
-        for k, v in dict(values, **kwargs).items():
+        try:
+            items = dict(values, **kwargs)
+        except (TypeError, ValueError):  # neither a mapping nor (key, value) pairs
+            raise WrongType(f"Spec.update: values must be a mapping or (key, value) pairs, got {values!r}") from None
+        for k, v in items.items():
             self[k] = v
 
     # -- calibration -------------------------------------------------------
