@@ -133,3 +133,9 @@ def test_arguments_of_the_wrong_kind_are_wrong_type():
     with pytest.raises(hevsim.OutOfRange, match=r"^jobs: must be within \[0, 1024\] \(0: the default\), "
                                                 r"got an integer of 5001 digits$"):
         hevsim.fleet(ROWS, cycles=["udds"], jobs=10**5000)
+
+
+def test_rows_from_a_generator_are_all_run():
+    # the rows are read twice (the columns, then the cells): a one-shot iterator once gave a fleet of no rows
+    out = hevsim.fleet((dict(r) for r in ROWS[:2]), cycles=["hwfet"])
+    assert [r["id"] for r in out] == ["a", "b, heavier"] and all(r["status"] == "ok" for r in out)

@@ -71,6 +71,7 @@ def _write_rows(path, rows):
     """The fleet CSV of rows (dicts with 'id', 'base' and parameter keys), quoted by the csv module."""
     if isinstance(rows, (str, bytes, bytearray, dict)) or not hasattr(rows, "__iter__"):
         raise WrongType(f"rows: a sequence of dicts with 'id' and 'base', got {rows!r}")
+    rows = list(rows)  # read twice below (the keys, then the cells): a generator gives no rows the second time
     keys = []
     for i, row in enumerate(rows):
         if not isinstance(row, dict) or "id" not in row or "base" not in row:
@@ -87,8 +88,8 @@ def _write_rows(path, rows):
 def fleet(rows, procedures=(), cycles=(), cs=False, jobs=0, chunk_rows=0):
     """Run every vehicle of rows over the procedures and cycles on `jobs` threads (0: every core).
 
-    rows: a sequence of dicts {"id": ..., "base": preset name or vehicle file, "<key>": value, ...}
-    (a key missing from a row keeps the base's value). Returns one dict per vehicle and run, in
+    rows: an iterable (a list, a generator) of dicts {"id": ..., "base": preset name or vehicle file,
+    "<key>": value, ...} (a key missing from a row keeps the base's value). Returns one dict per vehicle and run, in
     input order, with `row`, `id`, `base`, `procedure`, `cycle`, `status` ("ok" or the error code),
     `error` (the message naming the row and column) and the figures. A bad row never stops the run.
     Ctrl-C (SIGINT, when called from the main thread) stops it after the chunk of rows being run
