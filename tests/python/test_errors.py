@@ -238,10 +238,10 @@ def test_step_inputs_are_checked():
 
 def test_run_options_out_of_range_are_refused():
     # the C sentinels ("the vehicle's") are not Python's: leaving an option out says that
-    cases = {"ambient_C": -300, "initial_soc": -0.5, "repeat": 0, "substeps": 0, "s_const": 0.0,
-             "cs_tolerance": -1.0}
-    for name, value in cases.items():
-        with pytest.raises(hevsim.OutOfRange, match=rf"^{name}: must be .*\(leave it out for the vehicle's\), "
+    cases = {"ambient_C": (-300, "the vehicle's"), "initial_soc": (-0.5, "the vehicle's"), "repeat": (0, "1"),
+             "substeps": (0, "1"), "s_const": (0.0, "the vehicle's"), "cs_tolerance": (-1.0, "0.0005")}
+    for name, (value, default) in cases.items():
+        with pytest.raises(hevsim.OutOfRange, match=rf"^{name}: must be .*\(leave it out for {default}\), "
                                                      rf"got {value}$"):
             hevsim.run("powersplit-full-hatchback", "nedc", **{name: value})
     with pytest.raises(hevsim.OutOfRange, match=r"got 1099511627776$"):  # the value given, not a clamped one
@@ -392,7 +392,7 @@ def test_numbers_too_large_for_a_float_are_out_of_range_not_overflow_error():
         (lambda: hevsim.Spec.from_preset("conventional").__setitem__("mass_kg", 10**5000),
          r"^mass_kg: too large for a number, got an integer of 5001 digits$"),
         (lambda: hevsim.run("conventional", "nedc", repeat=10**5000),
-         r"^repeat: must be within \[1, 1000\] \(leave it out for the vehicle's\), got an integer of 5001 digits$"),
+         r"^repeat: must be within \[1, 1000\] \(leave it out for 1\), got an integer of 5001 digits$"),
     ]
     for call, message in cases:
         with pytest.raises(hevsim.OutOfRange, match=message) as e:
@@ -400,3 +400,23 @@ def test_numbers_too_large_for_a_float_are_out_of_range_not_overflow_error():
         assert isinstance(e.value, ValueError)
     from hevsim._numbers import digits
     assert [digits(n) for n in (0, 9, 10, 99, 100, 10**400 - 1, 10**400)] == [1, 1, 2, 2, 3, 400, 401]
+
+
+def test_run_option_messages_offer_no_c_sentinel():
+    # the library's messages for these offer "or <= 0 for the vehicle's" (or "for 0.0005"), which Python refuses
+    cases = [("s_const", float("inf"), r"\(0, 1000\]", "the vehicle's"),
+             ("s_const", 1001.0, r"\(0, 1000\]", "the vehicle's"),
+             ("s_const", float("nan"), r"\(0, 1000\]", "the vehicle's"),
+             ("cs_tolerance", 0.5, r"\(0, 0\.5\)", "0.0005"),
+             ("cs_tolerance", float("inf"), r"\(0, 0\.5\)", "0.0005")]
+    for name, value, text, default in cases:
+        with pytest.raises(hevsim.OutOfRange) as e:
+            hevsim.run("powersplit-full-hatchback", "nedc", **{name: value})
+        assert "<= 0" not in str(e.value)
+        assert str(e.value).startswith(f"{name}: must be within ") and str(e.value).endswith(f"got {value!r}")
+        assert f"(leave it out for {default})" in str(e.value)
+    # within (0, 1000] the vehicle's own window is the library's to check, and its message says it
+    with pytest.raises(hevsim.OutOfRange, match=r"^s_const: must be within \[ecms\.s_min, ecms\.s_max\] = "):
+        hevsim.run("powersplit-full-hatchback", "nedc", s_const=100.0)
+    r = hevsim.run("powersplit-full-hatchback", "nedc", s_const=2.5, trace=False)
+    assert r.summary["s_const"] == 2.5

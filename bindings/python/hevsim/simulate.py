@@ -6,7 +6,7 @@ from . import _fields, _lib
 from ._handle import Owned
 from .cycle import Cycle
 from ._numbers import Range, number, option
-from .errors import InvalidArgument, OutOfRange, c_text, check
+from .errors import InvalidArgument, c_text, check
 from .spec import Spec
 
 try:
@@ -40,22 +40,24 @@ def _unknown_options(options, allowed, what):
 
 _VEHICLES = "the vehicle's"
 #: the ranges of run options given as numbers; the C library reads a value
-#: outside some of them as "the vehicle's" (its HEV_RUN_OPTIONS_INIT
-#: sentinels), while here leaving the option out (or None) says that
+#: outside some of them as "the vehicle's" or its default (its
+#: HEV_RUN_OPTIONS_INIT sentinels), while here leaving the option out (or
+#: None) says that. Each range is the whole of the library's, so that its
+#: messages, which offer those sentinels ("or <= 0 for the vehicle's"), are
+#: never the ones a Python caller reads (a vehicle's own bounds, such as
+#: ecms.s_min..s_max for s_const, are the library's to check).
 _RUN_RANGES = {"initial_soc": Range(0.0, 1.0, "[0, 1]", _VEHICLES),
                "ambient_C": Range(-40.0, 60.0, "[-40, 60] degC", _VEHICLES),
-               "repeat": Range(1, 1000, "[1, 1000]", _VEHICLES), "substeps": Range(1, 1000, "[1, 1000]", _VEHICLES)}
+               "repeat": Range(1, 1000, "[1, 1000]", "1"), "substeps": Range(1, 1000, "[1, 1000]", "1"),
+               "s_const": Range(0.0, 1000.0, "(0, 1000]", _VEHICLES, lo_open=True),
+               "cs_tolerance": Range(0.0, 0.5, "(0, 0.5)", "0.0005", lo_open=True, hi_open=True)}
 _RUN_INTEGERS = ("repeat", "substeps")
-_RUN_POSITIVE = ("s_const", "cs_tolerance")
 
 
 def _run_number(name, value):
     if name in _RUN_RANGES:
         return option(name, value, _RUN_RANGES[name], integer=name in _RUN_INTEGERS)
-    x = number(name, value)
-    if name in _RUN_POSITIVE and not x > 0.0:
-        raise OutOfRange(f"{name}: must be > 0 (leave it out for the vehicle's), got {value!r}")
-    return x
+    return number(name, value)
 
 
 #: the ranges of procedure options (hev_procedure_options): the C library reads 0 or below as its
