@@ -207,11 +207,11 @@ def test_unknown_key_with_a_text_value_is_the_librarys_message(spec):
 
 
 def test_run_option_types_are_checked():
-    with pytest.raises(hevsim.WrongType, match=r"^repeat: must be a whole number, got 1\.5$"):
+    with pytest.raises(hevsim.WrongType, match=r"^repeat: must be an int, got 1\.5 \(a float\)$"):
         hevsim.run("conventional", "nedc", repeat=1.5)
     with pytest.raises(hevsim.WrongType, match=r"^initial_soc: must be a number, got 'half'$"):
         hevsim.run("powersplit-full-hatchback", "nedc", initial_soc="half")
-    with pytest.raises(hevsim.WrongType, match="substeps: must be a whole number, got True"):
+    with pytest.raises(hevsim.WrongType, match=r"^substeps: must be an int, got True \(a bool\)$"):
         hevsim.run("conventional", "nedc", substeps=True)
     # a whole number beyond int32 is not wrapped round: refused with the value given
     with pytest.raises(hevsim.OutOfRange, match=r"repeat: .* got 4294967297$"):
@@ -221,7 +221,7 @@ def test_run_option_types_are_checked():
 def test_procedure_options_are_checked():
     with pytest.raises(hevsim.InvalidArgument, match=r"procedure wltp: unknown option repeat \(allowed: rcb_"):
         hevsim.run("conventional", procedure="wltp", repeat=2)
-    with pytest.raises(hevsim.WrongType, match=r"^max_cd_cycles: must be a whole number, got 'many'$"):
+    with pytest.raises(hevsim.WrongType, match=r"^max_cd_cycles: must be an int, got 'many' \(a str\)$"):
         hevsim.run("parallel-phev-suv", procedure="phev-wltp", max_cd_cycles="many")
     with pytest.raises(hevsim.Error, match="max_cd_cycles"):
         hevsim.run("parallel-phev-suv", procedure="phev-wltp", max_cd_cycles=5000)
@@ -329,7 +329,7 @@ def test_calibration_options_refuse_the_c_sentinels():
             with pytest.raises(hevsim.OutOfRange, match=rf"^{name}: must be within {text} \(leave it out for "
                                                          rf"{default}\), got {value}$"):
                 spec.calibrate_ice_map(speed, torque, fuel, **{name: value})
-        with pytest.raises(hevsim.WrongType, match=r"^n_speed: must be a whole number, got 'ten'$"):
+        with pytest.raises(hevsim.WrongType, match=r"^n_speed: must be an int, got 'ten' \(a str\)$"):
             spec.calibrate_ice_map(speed, torque, fuel, n_speed="ten")
         assert spec["ice.fuel_map.fuel_g_per_s"] == before  # nothing fitted
     battery = [("n_soc", 0, r"\[2, 101\]", "11"), ("initial_soc", -1.0, r"\[0, 1\]", "battery.initial_soc"),
@@ -420,3 +420,21 @@ def test_run_option_messages_offer_no_c_sentinel():
         hevsim.run("powersplit-full-hatchback", "nedc", s_const=100.0)
     r = hevsim.run("powersplit-full-hatchback", "nedc", s_const=2.5, trace=False)
     assert r.summary["s_const"] == 2.5
+
+
+def test_integer_options_refuse_a_float_by_its_type():
+    # 2.0 is a whole number: refused (as range(2.0) and --repeat 2.0 are) for its type, which the message names;
+    # every integer option alike
+    calls = {"repeat": lambda v: hevsim.run("conventional", "nedc", repeat=v),
+             "substeps": lambda v: hevsim.run("conventional", "nedc", substeps=v),
+             "max_cd_cycles": lambda v: hevsim.run("parallel-phev-suv", procedure="phev-wltp", max_cd_cycles=v),
+             "n_speed": lambda v: hevsim.Spec.from_preset("conventional").calibrate_ice_map([1], [1], [1], n_speed=v),
+             "jobs": lambda v: hevsim.fleet([{"id": "a", "base": "conventional"}], cycles=["nedc"], jobs=v)}
+    for name, call in calls.items():
+        with pytest.raises(hevsim.WrongType, match=rf"^{name}: must be an int, got 2\.0 \(a float\)$"):
+            call(2.0)
+    try:
+        import numpy
+    except ImportError:
+        return
+    assert hevsim.run("conventional", "nedc", repeat=numpy.int64(2), trace=False).summary["repeats"] == 2

@@ -92,7 +92,7 @@ def test_array_keys_from_any_sequence_and_counts_checked():
     assert len({r["co2_g_per_km"] for r in out}) == 1  # the same ratios every way
     with pytest.raises(hevsim.OutOfRange, match=r"^jobs: must be within \[0, 1024\] \(0: the default\), got 1099511627776$"):
         hevsim.fleet(ROWS, cycles=["hwfet"], jobs=2**40)
-    with pytest.raises(hevsim.WrongType, match=r"^chunk_rows: must be a whole number, got 2\.5$"):
+    with pytest.raises(hevsim.WrongType, match=r"^chunk_rows: must be an int, got 2\.5 \(a float\)$"):
         hevsim.fleet(ROWS, cycles=["hwfet"], chunk_rows=2.5)
 
 

@@ -45,9 +45,11 @@ def number(name, value):
 
 
 def whole(name, value):
-    """value (an int, numpy integer, anything with __index__) as an int; bools and floats refused."""
+    """value (an int, numpy integer, anything with __index__) as an int. Bools are refused, and so are
+    floats, 2.0 too, as Python's range() and the CLI's --repeat 2.0 refuse them: the message names
+    the type given, since the value may well be whole."""
     if isinstance(value, bool) or not isinstance(value, int) and not hasattr(value, "__index__"):
-        raise WrongType(f"{name}: must be a whole number, got {shown(value)}")
+        raise WrongType(f"{name}: must be an int, got {shown(value)} (a {type(value).__name__})")
     return int(value)
 
 

@@ -15,7 +15,7 @@ import tempfile
 import threading
 
 from . import _lib
-from ._numbers import shown
+from ._numbers import shown, whole
 from .errors import OutOfRange, WrongType, c_path, c_text, check
 
 
@@ -60,11 +60,10 @@ def _cell(value, where):
 
 
 def _count(name, value, hi):
-    if isinstance(value, bool) or not isinstance(value, int) and not hasattr(value, "__index__"):
-        raise WrongType(f"{name}: must be a whole number, got {shown(value)}")
-    if not 0 <= int(value) <= hi:
+    n = whole(name, value)
+    if not 0 <= n <= hi:
         raise OutOfRange(f"{name}: must be within [0, {hi}] (0: the default), got {shown(value)}")
-    return int(value)
+    return n
 
 
 def _write_rows(path, rows):
