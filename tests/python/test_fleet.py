@@ -139,3 +139,18 @@ def test_rows_from_a_generator_are_all_run():
     # the rows are read twice (the columns, then the cells): a one-shot iterator once gave a fleet of no rows
     out = hevsim.fleet((dict(r) for r in ROWS[:2]), cycles=["hwfet"])
     assert [r["id"] for r in out] == ["a", "b, heavier"] and all(r["status"] == "ok" for r in out)
+
+
+def test_figures_a_run_does_not_have_are_none():
+    rows = [{"id": "good", "base": "conventional"}, {"id": "neg", "base": "conventional", "mass_kg": -5}]
+    out = hevsim.fleet(rows, procedures=["hwfet"], cycles=["hwfet"])
+    by = {(r["id"], r["procedure"] or r["cycle"], bool(r["procedure"])): r for r in out}
+    proc, cyc = by[("good", "hwfet", True)], by[("good", "hwfet", False)]
+    failed = [r for r in out if r["id"] == "neg"]
+    assert len(failed) == 2 and all(r["status"] == "range" for r in failed)
+    text = ("id", "base", "procedure", "cycle", "status", "error")
+    for r in failed:  # every figure of a failed run
+        assert all(v is None for k, v in r.items() if k not in text + ("row",)), r
+    assert isinstance(proc["co2_g_per_km"], float) and isinstance(cyc["fuel_g"], float)
+    assert cyc["co2_weighted_g_per_km"] is None and proc["fuel_g"] is None  # the other kind's figures
+    assert (proc["cycle"], cyc["procedure"], proc["error"]) == ("", "", "")  # text columns stay str

@@ -25,7 +25,10 @@ def max_jobs():
 
 
 def _value(text):
-    """A number of the output as int or float; other text as it is."""
+    """A figure of the output as int or float; None for an empty cell (a figure a run does not have,
+    every figure of a failed run); other text as it is."""
+    if text == "":
+        return None
     for conv in (int, float):
         try:
             return conv(text)
@@ -90,7 +93,8 @@ def fleet(rows, procedures=(), cycles=(), cs=False, jobs=0, chunk_rows=0):
     rows: an iterable (a list, a generator) of dicts {"id": ..., "base": preset name or vehicle file,
     "<key>": value, ...} (a key missing from a row keeps the base's value). Returns one dict per vehicle and run, in
     input order, with `row`, `id`, `base`, `procedure`, `cycle`, `status` ("ok" or the error code),
-    `error` (the message naming the row and column) and the figures. A bad row never stops the run.
+    `error` (the message naming the row and column; "" for "ok") and the figures (None where the run has
+    none: every figure of a failed run). A bad row never stops the run.
     Ctrl-C (SIGINT, when called from the main thread) stops it after the chunk of rows being run
     and raises KeyboardInterrupt.
     """
