@@ -574,7 +574,8 @@ enum hev_propulsion_mode {
 };
 
 /** Operating modes of the supervisor (paper fig. 6); conventional vehicles
- * report HEV_MODE_ICE. */
+ * report HEV_MODE_STANDSTILL at rest, HEV_MODE_BRAKE while braking and
+ * HEV_MODE_ICE otherwise. */
 enum hev_mode {
   HEV_MODE_STANDSTILL = 0, /**< vehicle at rest (a hybrid: with the ICE off; idling counts as HEV_MODE_ICE) */
   HEV_MODE_ICE = 1,        /**< ICE alone drives */
