@@ -330,6 +330,11 @@ static int32_t base_find(engine *e, const char *name) {
   } else {
     b->status = hev_spec_from_file(&c, name, &spec);
   }
+  if (b->status == HEV_ERR_IO && !strchr(name, '/')) { /* a mistyped preset reads as a missing file */
+    char text[HEV__ERR_LEN];
+    snprintf(text, sizeof text, "%s", c.err.text);
+    hev__fail(&c.err, HEV_ERR_IO, "%s (and not a preset either: 'hevsim presets' lists them)", text);
+  }
   b->spec = spec;
   if (b->status) b->message = hev__strdup(&e->a, c.err.text); /* NULL: "out of memory" is said */
   return e->n_bases - 1;
@@ -491,8 +496,8 @@ static void run_row(const engine *e, worker *w, const hev__fleet_row *row, row_o
                hev__fleet_reader_malformed(r, row));
   } else if (!whole) {
     st = HEV_ERR_PARSE;
-    snprintf(msg, sizeof msg, "row %lld: %d fields, the header has %d", (long long)row->number, (int)row->n_fields,
-             (int)e->n_in);
+    snprintf(msg, sizeof msg, "row %lld: %d field%s, the header has %d", (long long)row->number, (int)row->n_fields,
+             row->n_fields == 1 ? "" : "s", (int)e->n_in);
   } else if (!id[0]) {
     st = HEV_ERR_PARSE;
     snprintf(msg, sizeof msg, "row %lld: column 'id' is empty", (long long)row->number);

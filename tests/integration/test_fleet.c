@@ -200,6 +200,8 @@ static void bad_rows_are_reported_and_good_ones_finished(void **state) {
       CONTAINS(l, bad[i].needle);
     }
   CONTAINS(line_of(text, 6, ",us06,", buf, sizeof buf), "cannot open");
+  /* a mistyped preset reads as a missing file: the message says it is neither */
+  CONTAINS(line_of(text, 6, ",us06,", buf, sizeof buf), "(and not a preset either: 'hevsim presets' lists them)");
   static const int good[] = {1, 2, 3, 7, 8, 12};
   for (size_t i = 0; i < sizeof good / sizeof good[0]; i++)
     for (int k = 0; k < 2; k++) CONTAINS(line_of(text, good[i], k ? "hwfet,," : ",us06,", buf, sizeof buf), ",ok,,");
@@ -707,10 +709,11 @@ static void output_over_the_fleet_file_is_refused(void **state) {
 }
 
 /* A failed procedure's message names the procedure once: the row's prefix
- * and the procedure's own ("phev-wltp: ...") are not both written. */
+ * and the procedure's own ("phev-wltp: ...") are not both written; a row
+ * of one field says "1 field". */
 static void a_failed_procedure_is_named_once(void **state) {
   (void)state;
-  write_file("proc_fleet.csv", "id,base\nhev,parallel-full-suv\n");
+  write_file("proc_fleet.csv", "id,base\nhev,parallel-full-suv\nlonely\n");
   static const char *procs[] = {"phev-wltp"};
   hev_fleet_options o = HEV_FLEET_OPTIONS_INIT;
   o.jobs = 1;
@@ -726,6 +729,7 @@ static void a_failed_procedure_is_named_once(void **state) {
   assert_non_null(text);
   CONTAINS(text, "row 1 (id 'hev'), phev-wltp: the vehicle is not charged off-vehicle");
   assert_null(strstr(text, "phev-wltp: phev-wltp:"));
+  CONTAINS(text, "row 2: 1 field, the header has 2"); /* and a row of one field is one field */
   free(text);
 }
 
