@@ -170,33 +170,46 @@ static int cs_balance(void *user, double s, double *g) {
  * one s as far as the search is concerned. */
 #define CS_S_RESOLUTION 1e-5
 
-/* A bracket around the vehicle's s, widened while it has no sign change
- * (down to ecms.s_min, up to ecms.s_max), then Illinois regula falsi. No
- * balancing s is reported with its reason (enum hev_cs_status), not
- * hidden. */
+/* The first step of the search away from the vehicle's s, as a factor:
+ * near enough that the two runs' secant is a good guess of the balancing
+ * s, far enough that both are rarely on one stair of the staircase. */
+#define CS_FIRST_STEP 1.2
+
+/* A bracket found from the vehicle's s: a run there, then runs against the
+ * sign of its charge balance (g rises with s: a dearer battery charges
+ * more), each at the secant's root through the last two when it lies 1.2
+ * to 4 times further on, else 2 times further (1.2 for a root just ahead),
+ * down to ecms.s_min or up to ecms.s_max, until the sign changes; then
+ * Illinois regula falsi in the bracket from its two runs (not run again).
+ * No balancing s is reported with its reason (enum hev_cs_status), not
+ * hidden (docs/model/hybrid.md). */
 int hev__run_charge_sustain(struct hev_vehicle *v, const struct hev_cycle *cycle, double tol) {
   /* The candidate grid makes SoC_end(s) a staircase: keep the most balanced
    * run seen, which may be closer than the last secant step. */
   cs_search c = {v, cycle, v->s_const, INFINITY, 0.0, -INFINITY, 0.0, INFINITY, INFINITY, 0.0, -INFINITY, 0.0};
   const hev__ecms *e = &v->pt.ecms;
-  double s0 = v->s_const, lo = fmax(e->s_min, s0 / 1.5), hi = fmin(e->s_max, s0 * 1.5);
-  double g_lo, g_hi;
+  double a = fmin(e->s_max, fmax(e->s_min, v->s_const)), ga, b, gb;
   int st;
-  if ((st = cs_balance(&c, lo, &g_lo)) || (st = cs_balance(&c, hi, &g_hi))) return st;
-  /* halved or doubled until the clamp: log2(s_max / s_min) + 1 steps at
-   * most (the key ranges allow 1e6, 21 steps) */
-  for (int widen = 0; widen < 64 && (g_lo < 0.0) == (g_hi < 0.0) && fabs(g_lo) > tol && fabs(g_hi) > tol; widen++) {
-    if (g_lo > 0.0) { /* even the low end charges: lower it */
-      if (lo <= e->s_min) break;
-      hi = lo, g_hi = g_lo;
-      lo = fmax(e->s_min, lo / 2.0);
-      if ((st = cs_balance(&c, lo, &g_lo))) return st;
-    } else {
-      if (hi >= e->s_max) break;
-      lo = hi, g_lo = g_hi;
-      hi = fmin(e->s_max, hi * 2.0);
-      if ((st = cs_balance(&c, hi, &g_hi))) return st;
+  if ((st = cs_balance(&c, a, &ga))) return st;
+  double lo = a, hi = a, g_lo = ga, g_hi = ga;
+  if (fabs(ga) > tol) {
+    b = ga > 0.0 ? fmax(e->s_min, a / CS_FIRST_STEP) : fmin(e->s_max, a * CS_FIRST_STEP);
+    if ((st = cs_balance(&c, b, &gb))) return st;
+    /* log(s_max / s_min) / log(1.2) steps at most (the key ranges allow
+     * 1e6: 76); 64 and then the rest is reported as it stands */
+    for (int k = 0; k < 64 && (ga < 0.0) == (gb < 0.0) && fabs(gb) > tol; k++) {
+      if (b <= e->s_min || b >= e->s_max) break;
+      int down = gb > 0.0; /* it still charges: lower s */
+      double x = gb != ga ? b - gb * (b - a) / (gb - ga) : NAN; /* the secant's root */
+      double ratio = isfinite(x) && x > 0.0 ? (down ? b / x : x / b) : 2.0;
+      if (!(ratio >= CS_FIRST_STEP)) ratio = ratio > 1.0 ? CS_FIRST_STEP : 2.0; /* behind, or a flat stair */
+      if (ratio > 4.0) ratio = 4.0;
+      a = b, ga = gb;
+      b = down ? fmax(e->s_min, a / ratio) : fmin(e->s_max, a * ratio);
+      if ((st = cs_balance(&c, b, &gb))) return st;
     }
+    lo = fmin(a, b), hi = fmax(a, b);
+    g_lo = lo == a ? ga : gb, g_hi = lo == a ? gb : ga;
   }
   int converged = 1;
   if ((g_lo < 0.0) != (g_hi < 0.0) || fabs(g_lo) <= tol || fabs(g_hi) <= tol) {

@@ -97,6 +97,7 @@ static void runs_call_no_allocator(void **state) {
        * memo (lib/control/memo.h), the next ones reuse it */
       hev_run_options o = HEV_RUN_OPTIONS_INIT;
       o.charge_sustaining = 1;
+      o.s_const = 10.0; /* a start far from the balance: a search of several runs, the later ones replaying */
       assert_int_equal(hev_run(v, c, &o, &sum, NULL, NULL), HEV_OK);
       long before = g_calls;
       assert_int_equal(hev_run(v, c, &o, &sum, NULL, NULL), HEV_OK);
