@@ -60,26 +60,27 @@ foreach(_dep CVODE KLU)
 endforeach()
 if(NOT HEVSIM_WITH_KLU STREQUAL "OFF")
   find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse)
-  find_library(KLU_LIBRARY klu)
-  # KLU and what it needs, as archives: embedded in the shared library
-  set(KLU_STATIC_LIBRARIES "")
-  foreach(_l klu amd colamd btf suitesparseconfig)
-    find_library(KLU_STATIC_${_l} lib${_l}.a)
-    if(KLU_STATIC_${_l})
-      list(APPEND KLU_STATIC_LIBRARIES ${KLU_STATIC_${_l}})
-    endif()
-  endforeach()
-  list(LENGTH KLU_STATIC_LIBRARIES _n_klu)
-  if(KLU_INCLUDE_DIR AND KLU_LIBRARY AND _n_klu EQUAL 5)
+  # The shared library only (libklu.so, SONAME libklu.so.1): KLU and BTF are
+  # LGPL-2.1+, so libhevsim links SuiteSparse dynamically and embeds none of
+  # it (docs/building.md, "Third-party code in the binaries"). The library
+  # calls klu_* only; libklu.so.1 brings AMD, COLAMD, BTF and
+  # SuiteSparse_config through its own DT_NEEDED entries.
+  find_library(KLU_LIBRARY NAMES ${CMAKE_SHARED_LIBRARY_PREFIX}klu${CMAKE_SHARED_LIBRARY_SUFFIX})
+  if(KLU_LIBRARY AND NOT KLU_LIBRARY MATCHES "\\${CMAKE_SHARED_LIBRARY_SUFFIX}(\\.[0-9]+)*$")
+    message(FATAL_ERROR "KLU_LIBRARY=${KLU_LIBRARY} is not a shared library: libhevsim must not embed "
+                        "SuiteSparse (LGPL); point it at libklu${CMAKE_SHARED_LIBRARY_SUFFIX}")
+  endif()
+  if(KLU_INCLUDE_DIR AND KLU_LIBRARY)
     set(HEVSIM_HAVE_KLU 1)
   elseif(HEVSIM_WITH_KLU STREQUAL "ON")
-    message(FATAL_ERROR "HEVSIM_WITH_KLU=ON but klu.h / libklu were not found (apt-get install libsuitesparse-dev)")
+    message(FATAL_ERROR "HEVSIM_WITH_KLU=ON but klu.h / libklu${CMAKE_SHARED_LIBRARY_SUFFIX} were not found (apt-get install libsuitesparse-dev)")
   endif()
 endif()
 if(NOT HEVSIM_WITH_CVODE STREQUAL "OFF")
   find_path(CVODE_INCLUDE_DIR cvode/cvode.h)
   find_library(CVODE_LIBRARY sundials_cvode)
-  # the archive, embedded in the shared library (no SUNDIALS at run time)
+  # the archive, embedded in the shared library (no SUNDIALS at run time;
+  # BSD-3-Clause with the LLNS notice, installed as LICENSES/SUNDIALS.txt)
   find_library(CVODE_STATIC_LIBRARY libsundials_cvode.a)
   if(CVODE_INCLUDE_DIR AND CVODE_LIBRARY AND CVODE_STATIC_LIBRARY)
     set(HEVSIM_HAVE_CVODE 1)
@@ -201,11 +202,11 @@ if(HEVSIM_HAVE_CVODE)
   target_link_libraries(hevsim PRIVATE ${CVODE_STATIC_LIBRARY})
 endif()
 if(HEVSIM_HAVE_KLU)
-  target_link_libraries(hevsim PRIVATE ${KLU_STATIC_LIBRARIES})
+  # KLU dynamically (LGPL-2.1+): libhevsim.so.1 needs libklu.so.1 at run time.
+  target_link_libraries(hevsim PRIVATE ${KLU_LIBRARY})
 endif()
-if(HEVSIM_HAVE_CVODE OR HEVSIM_HAVE_KLU)
-  target_link_options(hevsim PRIVATE "LINKER:--exclude-libs,ALL")
-endif()
+# No symbol of any archive linked in (SUNDIALS') is exported.
+target_link_options(hevsim PRIVATE "LINKER:--exclude-libs,ALL")
 target_link_options(hevsim PRIVATE "LINKER:--version-script=${HEV_VERSION_SCRIPT}")
 if(NOT HEVSIM_SANITIZE)
   target_link_options(hevsim PRIVATE "LINKER:--no-undefined")
@@ -227,9 +228,11 @@ if(HEVSIM_HAVE_CVODE)
     $<BUILD_INTERFACE:${CVODE_LIBRARY}> $<INSTALL_INTERFACE:hevsim::dep_sundials_cvode>)
 endif()
 if(HEVSIM_HAVE_KLU)
+  # Installed: KLU and the libraries it needs, so that a fully static link
+  # works too (hevsimConfig.cmake finds them on the consumer's machine).
+  target_link_libraries(hevsim_static INTERFACE $<BUILD_INTERFACE:${KLU_LIBRARY}>)
   foreach(_l klu amd colamd btf suitesparseconfig)
-    target_link_libraries(hevsim_static INTERFACE
-      $<BUILD_INTERFACE:${KLU_STATIC_${_l}}> $<INSTALL_INTERFACE:hevsim::dep_${_l}>)
+    target_link_libraries(hevsim_static INTERFACE $<INSTALL_INTERFACE:hevsim::dep_${_l}>)
   endforeach()
 endif()
 if(HEVSIM_HAVE_OPENMP)
@@ -302,6 +305,9 @@ if(HEVSIM_HAVE_CVODE)
   set(HEV_PC_CVODE " -lsundials_cvode")   # the static library's; the shared one embeds it
 endif()
 if(HEVSIM_HAVE_KLU)
+  # the static library's; the shared one records libklu.so.1 itself. All
+  # five, in link order: SuiteSparse 5 has no .pc files, and a fully static
+  # link needs KLU's own dependencies.
   string(APPEND HEV_PC_CVODE " -lklu -lamd -lcolamd -lbtf -lsuitesparseconfig")
 endif()
 if(HEVSIM_HAVE_OPENMP)
@@ -315,7 +321,12 @@ install(CODE "
 install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/hevsim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 # The library embeds public data under their own terms: ship the notices.
+# With CVODE it embeds SUNDIALS too, whose licence asks for its notice in the
+# documentation of a binary distribution (LICENSES/SUNDIALS.txt).
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+if(HEVSIM_HAVE_CVODE)
+  install(FILES LICENSES/SUNDIALS.txt DESTINATION ${CMAKE_INSTALL_DOCDIR}/LICENSES)
+endif()
 install(DIRECTORY lib/data/LICENSES DESTINATION ${CMAKE_INSTALL_DOCDIR}/data)
 install(DIRECTORY lib/data/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/data FILES_MATCHING PATTERN "README.md"
         PATTERN "presets" EXCLUDE) # no README there: it would be an empty directory

@@ -9,12 +9,22 @@ set(HEV_EXTRA_WORK ${CMAKE_CURRENT_BINARY_DIR}/extra_work)
 set(HEV_INSTALL_PREFIX ${HEV_EXTRA_WORK}/prefix)
 
 # ------------------------------------------------------------------ install
+set(HEV_NM ${CMAKE_NM})
+if(NOT HEV_NM)
+  find_program(HEV_NM nm)
+endif()
+set(HEV_READELF ${CMAKE_READELF})
+if(NOT HEV_READELF)
+  find_program(HEV_READELF readelf)
+endif()
 # install_tree puts the build into the prefix (a fixture), the consumers use it.
 add_test(NAME install_tree
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${HEV_INSTALL_PREFIX}
                  -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
+                 -DDOCDIR=${CMAKE_INSTALL_DOCDIR}
                  -DVERSION=${PROJECT_VERSION} -DSOVERSION=${PROJECT_VERSION_MAJOR}
-                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DNM=${HEV_NM} -DREADELF=${HEV_READELF}
+                 -DHAVE_CVODE=${HEVSIM_HAVE_CVODE} -DHAVE_KLU=${HEVSIM_HAVE_KLU}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install.cmake)
 set_tests_properties(install_tree PROPERTIES LABELS install FIXTURES_SETUP hevsim_installed)
 
@@ -40,10 +50,6 @@ set_tests_properties(install_pkgconfig install_find_package PROPERTIES
                      LABELS install FIXTURES_REQUIRED hevsim_installed)
 
 # ---------------------------------------------------------------------- abi
-set(HEV_NM ${CMAKE_NM})
-if(NOT HEV_NM)
-  find_program(HEV_NM nm)
-endif()
 add_test(NAME abi_exports
          COMMAND ${CMAKE_COMMAND} -DNM=${HEV_NM} -DLIB=$<TARGET_FILE:hevsim>
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_exports.cmake)
@@ -51,10 +57,6 @@ add_test(NAME abi_exports_match_header
          COMMAND ${CMAKE_COMMAND} -DNM=${HEV_NM} -DLIB=$<TARGET_FILE:hevsim>
                  -DHEADER=${PROJECT_SOURCE_DIR}/include/hevsim/hevsim.h
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_exports.cmake)
-set(HEV_READELF ${CMAKE_READELF})
-if(NOT HEV_READELF)
-  find_program(HEV_READELF readelf)
-endif()
 add_test(NAME abi_soname
          COMMAND ${CMAKE_COMMAND} -DREADELF=${HEV_READELF} -DLIB=$<TARGET_FILE:hevsim>
                  -DSONAME=libhevsim.so.${PROJECT_VERSION_MAJOR}

@@ -1,7 +1,10 @@
-# Install the build tree into a fresh prefix and check the layout.
+# Install the build tree into a fresh prefix and check the layout, the
+# third-party code in the shared library and the notices installed with it.
 #   cmake -DBUILD_DIR=... -DPREFIX=... -DLIBDIR=lib -DINCLUDEDIR=include
-#         -DVERSION=x.y.z -DSOVERSION=x -DSOURCE_DIR=... -P install.cmake
-foreach(_v BUILD_DIR PREFIX LIBDIR INCLUDEDIR VERSION SOVERSION SOURCE_DIR)
+#         -DDOCDIR=share/doc/hevsim -DVERSION=x.y.z -DSOVERSION=x -DSOURCE_DIR=...
+#         -DNM=nm -DREADELF=readelf -DHAVE_CVODE=0|1 -DHAVE_KLU=0|1 -P install.cmake
+foreach(_v BUILD_DIR PREFIX LIBDIR INCLUDEDIR DOCDIR VERSION SOVERSION SOURCE_DIR NM READELF
+           HAVE_CVODE HAVE_KLU)
   if(NOT DEFINED ${_v})
     message(FATAL_ERROR "install.cmake: -D${_v}= is required")
   endif()
@@ -26,7 +29,12 @@ set(_expected
   "${_lib}/pkgconfig/hevsim.pc"
   "${_lib}/cmake/hevsim/hevsimConfig.cmake"
   "${_lib}/cmake/hevsim/hevsimConfigVersion.cmake"
-  "${_lib}/cmake/hevsim/hevsimTargets.cmake")
+  "${_lib}/cmake/hevsim/hevsimTargets.cmake"
+  "${PREFIX}/${DOCDIR}/LICENSE"
+  "${PREFIX}/${DOCDIR}/data/LICENSES")
+if(HAVE_CVODE)
+  list(APPEND _expected "${PREFIX}/${DOCDIR}/LICENSES/SUNDIALS.txt")
+endif()
 set(_missing)
 foreach(_f ${_expected})
   if(NOT EXISTS "${_f}")
@@ -47,6 +55,53 @@ endforeach()
 file(READ_SYMLINK "${_lib}/libhevsim.so.${SOVERSION}" _target)
 if(NOT _target STREQUAL "libhevsim.so.${VERSION}")
   message(FATAL_ERROR "libhevsim.so.${SOVERSION} -> ${_target}, expected libhevsim.so.${VERSION}")
+endif()
+
+# Third-party code (docs/building.md, "Third-party code in the binaries"):
+# SUNDIALS is inside libhevsim.so, hidden; SuiteSparse (KLU and BTF are
+# LGPL-2.1+) is not: the library needs libklu.so.1 and defines none of its
+# functions, not even as local symbols.
+set(_so "${_lib}/libhevsim.so.${VERSION}")
+execute_process(COMMAND "${READELF}" -d "${_so}" RESULT_VARIABLE rc OUTPUT_VARIABLE _dyn)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "readelf -d ${_so} failed (${rc})")
+endif()
+string(REGEX MATCHALL "Shared library: \\[[^]]+\\]" _needed "${_dyn}")
+execute_process(COMMAND "${NM}" "${_so}" RESULT_VARIABLE rc OUTPUT_VARIABLE _symtab ERROR_VARIABLE _err)
+if(NOT rc EQUAL 0 OR NOT _symtab MATCHES " [Tt] hev_")
+  message(FATAL_ERROR "nm ${_so} failed or lists no symbol table (${rc}): ${_err}")
+endif()
+execute_process(COMMAND "${NM}" -D "${_so}" RESULT_VARIABLE rc OUTPUT_VARIABLE _dynsym)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "nm -D ${_so} failed (${rc})")
+endif()
+string(REGEX MATCHALL "\n[0-9a-f]+ [A-Za-z] (klu|btf|amd|colamd|symamd|SuiteSparse)_[A-Za-z0-9_]*"
+       _suitesparse "\n${_symtab}")
+if(_suitesparse)
+  string(REPLACE ";" "" _suitesparse "${_suitesparse}")
+  message(FATAL_ERROR "${_so} contains SuiteSparse code (LGPL: link it dynamically):${_suitesparse}")
+endif()
+if(_needed MATCHES "\\[lib(klu|btf|amd|colamd|suitesparseconfig)\\.so" AND NOT HAVE_KLU)
+  message(FATAL_ERROR "${_so} needs SuiteSparse in a build without KLU: ${_needed}")
+endif()
+if(HAVE_KLU)
+  if(NOT _needed MATCHES "\\[libklu\\.so\\.")
+    message(FATAL_ERROR "${_so} does not need libklu.so.*: ${_needed}")
+  endif()
+  if(NOT _dynsym MATCHES " U klu_")
+    message(FATAL_ERROR "${_so} does not import klu_* from libklu")
+  endif()
+endif()
+if(_needed MATCHES "\\[libsundials")
+  message(FATAL_ERROR "${_so} needs a SUNDIALS library (it embeds CVODE): ${_needed}")
+endif()
+if(HAVE_CVODE)
+  if(NOT "\n${_symtab}" MATCHES "\n[0-9a-f]+ t CVodeCreate\n")
+    message(FATAL_ERROR "${_so} does not embed CVODE as a local symbol (CVodeCreate)")
+  endif()
+  if(_dynsym MATCHES "CVode")
+    message(FATAL_ERROR "${_so} exports or imports CVODE's symbols")
+  endif()
 endif()
 
 # The installed text files must not point back into the source or build tree
