@@ -288,10 +288,20 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/hevsimConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/hevsimConfig.cmake ${PROJECT_BINARY_DIR}/hevsimConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hevsim)
-# hevsim.pc gets the prefix of the actual installation: it is written at
-# install time, so `cmake --install --prefix DIR` is right too (DESTDIR is not
-# part of it, as it should not be). A literal prefix also lets pkg-config drop
-# -I/usr/include and -L/usr/lib for a system install.
+# hevsim.pc finds the prefix from its own directory, ${pcfiledir}/.. up
+# from LIBDIR/pkgconfig, so a moved (or relocated) tree still works, as the
+# CMake files do. It is written at install time, when the prefix is known:
+# installed to /usr (a system install) it names prefix=/usr literally, which
+# lets pkg-config drop -I/usr/include and -L/usr/lib/...; so it does when
+# CMAKE_INSTALL_LIBDIR is absolute (the file cannot find the prefix from
+# there). A literal prefix is made absolute (`--prefix rel` gives the
+# directory it installed to); DESTDIR is never part of it.
+set(HEV_PC_RELOCATABLE "")
+if(NOT IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  file(RELATIVE_PATH _pc_to_prefix "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")  # ../.. for lib
+  string(REGEX REPLACE "/$" "" _pc_to_prefix "${_pc_to_prefix}")
+  set(HEV_PC_RELOCATABLE "\\\${pcfiledir}/${_pc_to_prefix}")  # \${pcfiledir} in the install script
+endif()
 foreach(_d LIBDIR INCLUDEDIR)
   if(IS_ABSOLUTE "${CMAKE_INSTALL_${_d}}")
     set(HEV_PC_${_d} "${CMAKE_INSTALL_${_d}}")
@@ -315,7 +325,10 @@ if(HEVSIM_HAVE_OPENMP)
 endif()
 configure_file(pkgconfig/hevsim.pc.in ${PROJECT_BINARY_DIR}/pkgconfig/hevsim.pc.in @ONLY)
 install(CODE "
-  set(HEV_PC_PREFIX \"\${CMAKE_INSTALL_PREFIX}\")
+  get_filename_component(HEV_PC_PREFIX \"\${CMAKE_INSTALL_PREFIX}\" ABSOLUTE)
+  if(NOT HEV_PC_PREFIX STREQUAL \"/usr\" AND NOT \"${HEV_PC_RELOCATABLE}\" STREQUAL \"\")
+    set(HEV_PC_PREFIX \"${HEV_PC_RELOCATABLE}\")
+  endif()
   configure_file(\"${PROJECT_BINARY_DIR}/pkgconfig/hevsim.pc.in\"
                  \"${PROJECT_BINARY_DIR}/pkgconfig/hevsim.pc\" @ONLY)")
 install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/hevsim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

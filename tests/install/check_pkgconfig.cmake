@@ -1,5 +1,7 @@
 # Build and run consumer.c against the installed library found with
-# pkg-config, once with the shared library and once with the static one.
+# pkg-config, once with the shared library and once with the static one;
+# then copy the prefix elsewhere and build and run both again from the copy
+# (hevsim.pc is relocatable).
 #   cmake -DPKG_CONFIG=... -DCC=... -DPREFIX=... -DLIBDIR=lib -DVERSION=x.y.z
 #         -DSOURCE=consumer.c -DWORK=dir [-DSANITIZE=address,undefined]
 #         -DCHECK=check_output.cmake -P check_pkgconfig.cmake
@@ -57,3 +59,42 @@ expect_not_needed("${WORK}/consumer_pc_static" "libhevsim.so")
 if(NOT "${HEVSIM_OUTPUT_shared}" STREQUAL "${HEVSIM_OUTPUT_static}")
   message(FATAL_ERROR "shared and static results differ:\n${HEVSIM_OUTPUT_shared}\n${HEVSIM_OUTPUT_static}")
 endif()
+
+# The prefix moved: a copy of the tree, with the original out of every path.
+# pkg-config must name the copy only, and the programs built from it run.
+set(_moved "${WORK}/moved/elsewhere")
+file(MAKE_DIRECTORY "${_moved}")
+file(COPY "${PREFIX}/" DESTINATION "${_moved}")
+if(NOT IS_SYMLINK "${_moved}/${LIBDIR}/libhevsim.so")
+  message(FATAL_ERROR "the copy of the prefix lost its symbolic links")
+endif()
+set(ENV{PKG_CONFIG_PATH} "${_moved}/${LIBDIR}/pkgconfig")
+set(ENV{LD_LIBRARY_PATH} "${_moved}/${LIBDIR}")
+pc(_m_flags --cflags --libs)
+pc(_m_cflags --cflags)
+pc(_m_static_libs --static --libs)
+pc(_m_libdir --variable=libdir)
+message(STATUS "moved: pkg-config --cflags --libs hevsim: ${_m_flags}")
+foreach(_f ${_m_flags} ${_m_static_libs} ${_m_libdir})
+  string(FIND "${_f}" "${PREFIX}" _at)
+  if(NOT _at EQUAL -1)
+    message(FATAL_ERROR "the moved hevsim.pc still names the old prefix: ${_f}")
+  endif()
+endforeach()
+get_filename_component(_m_libdir_real "${_m_libdir}" REALPATH)
+get_filename_component(_m_expected "${_moved}/${LIBDIR}" REALPATH)
+if(NOT _m_libdir_real STREQUAL _m_expected)
+  message(FATAL_ERROR "the moved hevsim.pc gives libdir=${_m_libdir}, expected ${_moved}/${LIBDIR}")
+endif()
+compile_and_run(moved_shared "${WORK}/consumer_pc_moved_shared"
+  "${CC}" ${_extra} "${SOURCE}" -o "${WORK}/consumer_pc_moved_shared" ${_m_flags}
+  "-Wl,-rpath,${_m_libdir}")
+list(TRANSFORM _m_static_libs REPLACE "^-lhevsim$" "-l:libhevsim.a")
+compile_and_run(moved_static "${WORK}/consumer_pc_moved_static"
+  "${CC}" ${_extra} -DHEVSIM_STATIC_DEFINE ${_m_cflags} "${SOURCE}" -o "${WORK}/consumer_pc_moved_static"
+  ${_m_static_libs})
+foreach(_k moved_shared moved_static)
+  if(NOT "${HEVSIM_OUTPUT_${_k}}" STREQUAL "${HEVSIM_OUTPUT_shared}")
+    message(FATAL_ERROR "${_k} differs:\n${HEVSIM_OUTPUT_${_k}}\n${HEVSIM_OUTPUT_shared}")
+  endif()
+endforeach()
