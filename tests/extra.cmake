@@ -1,9 +1,11 @@
 # Tests of the packaging and the binary interface, included by
 # tests/CMakeLists.txt. Labels:
 #   install  install into a scratch prefix; build and run a consumer with
-#            pkg-config and with find_package(hevsim), shared and static
+#            pkg-config and with find_package(hevsim), shared and static, with
+#            pkg-config from a moved copy of the prefix too, and a C++ consumer
 #   abi      exported symbols (hev_ only, versioned, = the header) and SONAME
-#   header   the public header compiles alone as C99 and as C++11
+#   header   the public header compiles alone as C99 and as C++11 (with
+#            -Wzero-as-null-pointer-constant)
 
 set(HEV_EXTRA_WORK ${CMAKE_CURRENT_BINARY_DIR}/extra_work)
 set(HEV_INSTALL_PREFIX ${HEV_EXTRA_WORK}/prefix)
@@ -16,6 +18,13 @@ endif()
 set(HEV_READELF ${CMAKE_READELF})
 if(NOT HEV_READELF)
   find_program(HEV_READELF readelf)
+endif()
+# The C++ compiler of the header test and of the C++ consumer (called
+# directly, so the project itself stays C only).
+if(CMAKE_CXX_COMPILER)
+  set(HEV_CXX ${CMAKE_CXX_COMPILER})
+else()
+  find_program(HEV_CXX NAMES g++ c++ clang++)
 endif()
 # install_tree puts the build into the prefix (a fixture), the consumers use it.
 add_test(NAME install_tree
@@ -34,6 +43,7 @@ add_test(NAME install_pkgconfig
                  -DVERSION=${PROJECT_VERSION} -DSANITIZE=${HEVSIM_SANITIZE}
                  -DREADELF=${CMAKE_READELF}
                  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer.c
+                 -DCXX=${HEV_CXX} -DCXX_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer.cpp
                  -DWORK=${HEV_EXTRA_WORK}/pkgconfig
                  -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/install/check_output.cmake
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_pkgconfig.cmake)
@@ -97,14 +107,10 @@ add_test(NAME header_c99
          COMMAND ${CMAKE_C_COMPILER} -std=c99 ${HEV_HEADER_FLAGS} -Wstrict-prototypes
                  ${HEV_HEADER_INCLUDES} -c ${CMAKE_CURRENT_SOURCE_DIR}/header/c99.c
                  -o ${HEV_EXTRA_WORK}/header_c99.o)
-if(CMAKE_CXX_COMPILER)
-  set(HEV_CXX ${CMAKE_CXX_COMPILER})
-else()
-  find_program(HEV_CXX NAMES g++ c++ clang++)
-endif()
 if(HEV_CXX)
   add_test(NAME header_cxx11
-           COMMAND ${HEV_CXX} -std=c++11 ${HEV_HEADER_FLAGS} ${HEV_HEADER_INCLUDES}
+           COMMAND ${HEV_CXX} -std=c++11 ${HEV_HEADER_FLAGS} -Wzero-as-null-pointer-constant
+                   ${HEV_HEADER_INCLUDES}
                    -c ${CMAKE_CURRENT_SOURCE_DIR}/header/cxx.cpp -o ${HEV_EXTRA_WORK}/header_cxx11.o)
 else()
   message(WARNING "no C++ compiler found (apt-get install g++): test header_cxx11 will fail")

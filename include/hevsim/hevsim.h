@@ -188,7 +188,7 @@ typedef struct hev_param_desc {
 } hev_param_desc;
 
 /** Initialiser of a hev_param_desc: struct_size set, everything else 0. */
-#define HEV_PARAM_DESC_INIT {sizeof(hev_param_desc), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}
+#define HEV_PARAM_DESC_INIT {sizeof(hev_param_desc), 0, NULL, NULL, NULL, NULL, NULL, 0, 0, 0, 0, 0, 0, 0}
 
 /** Number of parameter keys.
  * \return the count; keys are numbered 0 .. count - 1 */
@@ -415,7 +415,7 @@ typedef struct hev_cycle_info {
 } hev_cycle_info;
 
 /** Initialiser of a hev_cycle_info: struct_size set, everything else 0. */
-#define HEV_CYCLE_INFO_INIT {sizeof(hev_cycle_info), 0, 0, 0, 0, 0, 0, 0}
+#define HEV_CYCLE_INFO_INIT {sizeof(hev_cycle_info), 0, 0, 0, 0, 0, 0, NULL}
 
 /** One phase of a cycle: the samples from t_start_s to t_end_s. */
 typedef struct hev_phase_info {
@@ -429,7 +429,7 @@ typedef struct hev_phase_info {
 } hev_phase_info;
 
 /** Initialiser of a hev_phase_info: struct_size set, everything else 0. */
-#define HEV_PHASE_INFO_INIT {sizeof(hev_phase_info), 0, 0, 0, 0, 0, 0}
+#define HEV_PHASE_INFO_INIT {sizeof(hev_phase_info), 0, 0, 0, 0, 0, NULL}
 
 /** A built-in cycle (docs/cycles.md): "wltc1", "wltc2", "wltc3a", "wltc3b",
  * "nedc", "udds", "ftp75", "hwfet", "us06".
@@ -740,7 +740,7 @@ typedef struct hev_run_options {
 
 /** Initialiser of a hev_run_options: every option at its default. */
 #define HEV_RUN_OPTIONS_INIT \
-  {sizeof(hev_run_options), -1.0, 0, 0, 0, 0, 0.0, 0.0, 0, 1, 0, 0, 0.0, 0, 0, 0, 0, -300.0, 0, 0}
+  {sizeof(hev_run_options), -1.0, NULL, 0, 0, 0, 0.0, 0.0, 0, 1, 0, 0, 0.0, NULL, 0, 0, 0, -300.0, 0, 0}
 
 /** Results of a run. Every field is defined in docs/outputs.md; the CLI's
  * `hevsim run --json` prints them under the same names. */
@@ -1004,7 +1004,7 @@ typedef struct hev_procedure_options {
 } hev_procedure_options;
 
 /** Initialiser of a hev_procedure_options: the WLTP with every default. */
-#define HEV_PROCEDURE_OPTIONS_INIT {sizeof(hev_procedure_options), 0, 0, 0.0, 0.0, 0.0, 0, 0, 0, 0}
+#define HEV_PROCEDURE_OPTIONS_INIT {sizeof(hev_procedure_options), 0, NULL, 0.0, 0.0, 0.0, 0, 0, NULL, 0}
 
 /** Results of a procedure; every field is defined in docs/procedures.md. */
 typedef struct hev_procedure_result {
@@ -1244,7 +1244,7 @@ typedef struct hev_fleet_options {
 
 /** hev_fleet_options with struct_size set, CSV output, every core, and
  * nothing else asked for (give procedures or cycles). */
-#define HEV_FLEET_OPTIONS_INIT {sizeof(hev_fleet_options), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}
+#define HEV_FLEET_OPTIONS_INIT {sizeof(hev_fleet_options), 0, NULL, NULL, 0, 0, 0, 0, 0, 0, 0, 0, NULL, NULL, NULL}
 
 /** What a fleet run did. */
 typedef struct hev_fleet_report {

@@ -2,8 +2,11 @@
 # pkg-config, once with the shared library and once with the static one;
 # then copy the prefix elsewhere and build and run both again from the copy
 # (hevsim.pc is relocatable).
+# With a C++ compiler, consumer.cpp is built (warnings as errors, among them
+# -Wzero-as-null-pointer-constant) and run against the shared library too.
 #   cmake -DPKG_CONFIG=... -DCC=... -DPREFIX=... -DLIBDIR=lib -DVERSION=x.y.z
 #         -DSOURCE=consumer.c -DWORK=dir [-DSANITIZE=address,undefined]
+#         [-DCXX=c++ -DCXX_SOURCE=consumer.cpp]
 #         -DCHECK=check_output.cmake -P check_pkgconfig.cmake
 foreach(_v PKG_CONFIG CC PREFIX LIBDIR VERSION SOURCE WORK CHECK)
   if(NOT DEFINED ${_v})
@@ -58,6 +61,20 @@ compile_and_run(static "${WORK}/consumer_pc_static"
 expect_not_needed("${WORK}/consumer_pc_static" "libhevsim.so")
 if(NOT "${HEVSIM_OUTPUT_shared}" STREQUAL "${HEVSIM_OUTPUT_static}")
   message(FATAL_ERROR "shared and static results differ:\n${HEVSIM_OUTPUT_shared}\n${HEVSIM_OUTPUT_static}")
+endif()
+
+# C++: the installed header with the INIT macros and `hev_summary s{};`.
+if(CXX)
+  set(_cxx_extra -std=c++11 -Wall -Wextra -pedantic -Werror -Wzero-as-null-pointer-constant
+                 -Wmissing-field-initializers)
+  if(SANITIZE)
+    list(APPEND _cxx_extra -fsanitize=${SANITIZE} -fno-omit-frame-pointer)
+  endif()
+  compile_and_run(cxx "${WORK}/consumer_pc_cxx"
+    "${CXX}" ${_cxx_extra} "${CXX_SOURCE}" -o "${WORK}/consumer_pc_cxx" ${_flags} "-Wl,-rpath,${_libdir}")
+  if(NOT "${HEVSIM_OUTPUT_cxx}" STREQUAL "${HEVSIM_OUTPUT_shared}")
+    message(FATAL_ERROR "C and C++ results differ:\n${HEVSIM_OUTPUT_shared}\n${HEVSIM_OUTPUT_cxx}")
+  endif()
 endif()
 
 # The prefix moved: a copy of the tree, with the original out of every path.
