@@ -41,7 +41,9 @@
  * Structs that cross this interface are allocated by the caller and begin
  * with `uint32_t struct_size`, which the caller sets to sizeof(the struct)
  * (use the HEV_..._INIT macros where there is one; for output structs
- * `hev_summary s = {0}; s.struct_size = sizeof s;`). The library reads and
+ * `hev_summary s = {0}; s.struct_size = sizeof s;`, in C++
+ * `hev_summary s{}; s.struct_size = sizeof s;`, since `= {0}` there draws
+ * -Wmissing-field-initializers with -Wextra). The library reads and
  * writes at most struct_size bytes, so a program built against an older
  * header keeps working: fields are only ever appended (docs/abi.md).
  *
