@@ -57,6 +57,29 @@ if(NOT _target STREQUAL "libhevsim.so.${VERSION}")
   message(FATAL_ERROR "libhevsim.so.${SOVERSION} -> ${_target}, expected libhevsim.so.${VERSION}")
 endif()
 
+# The data READMEs name their licence texts in ../LICENSES/ (true in the
+# source tree and installed): every text they name is there.
+file(GLOB _data_readmes "${PREFIX}/${DOCDIR}/data/*/README.md")
+if(NOT _data_readmes)
+  message(FATAL_ERROR "no data README installed in ${PREFIX}/${DOCDIR}/data")
+endif()
+foreach(_readme ${_data_readmes})
+  file(READ "${_readme}" _body)
+  get_filename_component(_dir "${_readme}" DIRECTORY)
+  string(REGEX MATCHALL "[A-Za-z0-9_]+_(LICENSE|license|NOTICE)\\.txt" _texts "${_body}")
+  if(_texts)
+    string(FIND "${_body}" "../LICENSES/" _at)
+    if(_at EQUAL -1)
+      message(FATAL_ERROR "${_readme} names licence texts but not where they are (../LICENSES/)")
+    endif()
+  endif()
+  foreach(_t ${_texts})
+    if(NOT EXISTS "${_dir}/../LICENSES/${_t}")
+      message(FATAL_ERROR "${_readme} names ${_t}, not installed in ${_dir}/../LICENSES/")
+    endif()
+  endforeach()
+endforeach()
+
 # Third-party code (docs/building.md, "Third-party code in the binaries"):
 # SUNDIALS is inside libhevsim.so, hidden; SuiteSparse (KLU and BTF are
 # LGPL-2.1+) is not: the library needs libklu.so.1 and defines none of its
