@@ -11,8 +11,22 @@ foreach(_v BUILD_DIR PREFIX LIBDIR INCLUDEDIR DOCDIR VERSION SOVERSION SOURCE_DI
 endforeach()
 
 file(REMOVE_RECURSE "${PREFIX}")
+# cmake --install rewrites BUILD_DIR/install_manifest.txt, the list a user's
+# `xargs rm < build/install_manifest.txt` uninstalls with (docs/building.md):
+# this test's install into the scratch prefix leaves the user's list as it was.
+set(_manifest "${BUILD_DIR}/install_manifest.txt")
+set(_had_manifest 0)
+if(EXISTS "${_manifest}")
+  file(READ "${_manifest}" _saved_manifest)
+  set(_had_manifest 1)
+endif()
 execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${PREFIX}"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(_had_manifest)
+  file(WRITE "${_manifest}" "${_saved_manifest}")
+else()
+  file(REMOVE "${_manifest}")
+endif()
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install failed (${rc}):\n${out}\n${err}")
 endif()
