@@ -430,6 +430,9 @@ static void deepen(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column 
     gen_nodes(pt, hs, j_gen, c->w_ice, c);
     c->p_gen_max = 0.0;
     for (int32_t i = 0; i < c->n_gen; i++) c->p_gen_max += c->gen[i]->cap_gen;
+    /* mechanical power >= electrical (eq. 1): at most this is charged */
+    if (hs->idle_within_window)
+      c->p_gen_max = fmin(c->p_gen_max, fmax(0.0, hs->p_chg_max_W + hs->dcdc_hv_W + pt->eps.hv_aux_W));
     break;
   }
   case HEV__COL_ELECTRIC:

@@ -276,6 +276,11 @@ typedef struct hev__hybrid_step {
    * power grid, the brakes taking what the machines cannot absorb), the
    * fallback when no braking candidate is feasible (docs/model/hybrid.md) */
   int32_t braking_ice_power;
+  /* set by the caller: at rest, the idle column's charging levels spread
+   * over what the battery can take and the bus needs, not over all the
+   * machines can take: the fallback when nothing at rest is feasible (a
+   * window its levels step over; docs/model/hybrid.md) */
+  int32_t idle_within_window;
   int32_t n_traction, traction_ready;  /* traction_ready: the parts below computed (an outline counts them only) */
   hev__op traction[HEV__MAX_GEARS + 1]; /* series: the traction part of each gear */
   hev__cand trac_cand[HEV__MAX_GEARS + 1];

@@ -3,6 +3,7 @@
  * energy totals. Never allocates.
  * SPDX-License-Identifier: BSD-3-Clause */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "control/ecms.h"
@@ -197,7 +198,8 @@ static int choose(struct hev_vehicle *v, const hev__demand *d, const hev__sup_de
   double cold = hev__ice_cold_fuel_factor(&pt->thermal, v->ice_state.temperature_C); /* the step's start */
   double s_per_lhv = s / pt->ice.lhv_J_per_g;
   int found = -1;
-  int memo = v->memo_on && !v->hstep->braking_ice_power; /* a fallback's columns are not the step's records */
+  /* a fallback's columns are not the step's records */
+  int memo = v->memo_on && !v->hstep->braking_ice_power && !v->hstep->idle_within_window;
   if (memo && hev__memo_seen(v->memo, v->memo_step, d)) {
     /* A step an earlier run of a charge-sustaining search costed: the
      * columns in outline, their records replayed, and only the chosen
@@ -245,6 +247,37 @@ static int choose(struct hev_vehicle *v, const hev__demand *d, const hev__sup_de
   *evaluated += stats.candidates;
   *n_feasible = stats.feasible;
   return found;
+}
+
+/* Why a moving step can have no operating point at all, whatever the
+ * battery: the shafts geared to the wheels turn beyond their limits (the
+ * gearbox input even in its highest gear, the machines past it). Into buf
+ * as "; ..." naming the keys, or "" when none does. */
+static void speed_note(const hev__powertrain *pt, const hev__demand *d, char *buf, size_t size) {
+  buf[0] = '\0';
+  if (!(d->speed_mps > 0.0)) return;
+  const double rpm = 1.0 / RPM;
+  double w_wheel = d->speed_mps / pt->wheel_radius_m, w_fd = w_wheel * pt->fd.ratio;
+  size_t k = 0;
+  int geared = hev__layout_has_mode(&pt->layout, HEV__PM_PARALLEL) && pt->gb.n_gears > 0;
+  double w_in = geared ? w_fd * pt->gb.ratio[pt->gb.n_gears - 1] : 0.0;
+  if (geared && w_in > pt->ice.max_speed_radps && k < size)
+    k += (size_t)snprintf(buf + k, size - k, "; the gearbox input turns at %.0f rpm even in its highest gear, above "
+                          "ice.max_speed_rpm (%.0f)", w_in * rpm, pt->ice.max_speed_radps * rpm);
+  for (int32_t p = 0; p < HEV_EM_COUNT; p++) {
+    if (!pt->has_em[p]) continue;
+    double w = p == HEV_EM_P2 && geared                    ? w_in
+               : p == HEV_EM_P3F || p == HEV_EM_P3R       ? w_fd
+               : p == HEV_EM_P4F || p == HEV_EM_P4R       ? w_wheel
+                                                          : -1.0; /* not geared to the wheels */
+    double wm = w * pt->em[p].reduction;
+    if (w > 0.0 && wm > pt->em[p].max_speed_radps && k < size)
+      k += (size_t)snprintf(buf + k, size - k, "; %s turns at %.0f rpm, above %s.max_speed_rpm (%.0f)",
+                            hev__em_key_prefix[p], wm * rpm, hev__em_key_prefix[p], pt->em[p].max_speed_radps * rpm);
+  }
+  if (k > 0 && k < size)
+    snprintf(buf + k, size - k, " (wheel.radius_m, final_drive.ratio, gearbox.ratios and the machines' reduction "
+             "set these speeds)");
 }
 
 /* A share f of demand d (its force and power scale with f). */
@@ -353,13 +386,26 @@ static int hybrid_step(struct hev_vehicle *v, const hev__demand *d, double dt, d
     /* the brakes take the rest of the whole demand: wheel - brake = the demand */
     if (found) v->hop.brake_power_W = v->hop.wheel_power_W - d->power_W;
   }
-  if (!found) /* the battery's window named: the candidates' levels may step over a narrow one */
+  if (!found && d->speed_mps <= 0.0) {
+    /* At rest, and nothing is feasible: a battery window narrower than the
+     * idle column's charging levels step over (a long standstill step, over
+     * which the SoC window allows little power; a pack of high resistance).
+     * Its levels are then spread over what the battery can take and the bus
+     * needs. */
+    v->hstep->idle_within_window = 1;
+    found = choose(v, d, &sd, &id, soc, dt, s, &v->hop, &evaluated, &n_feasible);
+    v->hstep->idle_within_window = 0;
+  }
+  if (!found) { /* the battery's window named: the candidates' levels may step over a narrow one */
+    char note[512];
+    speed_note(pt, d, note, sizeof note);
     return hev__fail(&v->err, HEV_ERR_SIMULATION,
                      "step %d: no operating point at %.4g km/h, %.4g kW at the wheels, SoC %.4f (battery, machine and "
                      "ICE limits exclude every candidate; the battery can give %.4g kW and take %.4g kW, the bus's "
-                     "loads are %.4g kW)",
+                     "loads are %.4g kW%s)",
                      (int)v->tot.steps + 1, d->speed_mps * 3.6, d->power_W / 1000.0, soc, v->hstep->p_dis_max_W / 1000.0,
-                     v->hstep->p_chg_max_W / 1000.0, (v->hstep->dcdc_hv_W + pt->eps.hv_aux_W) / 1000.0);
+                     v->hstep->p_chg_max_W / 1000.0, (v->hstep->dcdc_hv_W + pt->eps.hv_aux_W) / 1000.0, note);
+  }
   const hev__op *op = &v->hop;
   /* Every loss is >= 0: a negative one would be energy made from nothing,
    * which the audit cannot see (it books it as a loss). */

@@ -328,18 +328,18 @@ static void audit_without_fuel(void **state) {
   hev_context_destroy(ctx);
 }
 
-/* A pack whose resistance is fifty times the preset's cannot give the bus
- * its loads at rest (its voltage limit caps the power), and the idle
- * column's charging levels step over its narrow window: the step is
- * reported with the window and the loads, 0.3 kW / 0.925 (the LV load over
- * the DC/DC's efficiency) = 0.3243 kW. */
+/* A pack of 0.001 Ah cells can neither give the bus its loads at rest nor
+ * take more than a few watts: the idle column's charging levels, even
+ * spread over that window (the fallback below), step over it, and the step
+ * is reported with the window and the loads, 0.3 kW / 0.925 (the LV load
+ * over the DC/DC's efficiency) = 0.3243 kW. */
 static void no_operating_point_names_the_window(void **state) {
   (void)state;
   hev_context *ctx;
   assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
   hev_spec *s;
   assert_int_equal(hev_spec_from_preset(ctx, "parallel-full-suv", &s), HEV_OK);
-  assert_int_equal(hev_spec_set(s, "battery.r0_factor", 50.0), HEV_OK);
+  assert_int_equal(hev_spec_set(s, "battery.cell_capacity_Ah", 0.001), HEV_OK);
   hev_vehicle *v;
   if (hev_vehicle_create(ctx, s, &v)) fail_msg("%s", hev_last_error(ctx));
   hev_cycle *c;
@@ -351,10 +351,62 @@ static void no_operating_point_names_the_window(void **state) {
       sscanf(give, "the battery can give %lf kW and take %lf kW, the bus's loads are %lf kW", &dis, &chg, &loads) != 3)
     fail_msg("%s", e);
   assert_double_near(loads, 0.3 / 0.925, 5e-5);
-  assert_true(dis > 0.0 && dis < loads && chg > 0.0); /* the battery alone cannot carry the loads */
+  assert_true(dis > 0.0 && dis < loads && chg > 0.0 && chg < 0.05 * loads); /* a window of a few watts */
   hev_vehicle_destroy(v);
   hev_spec_destroy(s);
   hev_cycle_destroy(c);
+  hev_context_destroy(ctx);
+}
+
+/* At rest, a battery window narrower than the idle column's charging levels
+ * (each a quarter of what the machines on the ICE's shaft can absorb, kW)
+ * used to stop the run with "no operating point": a pack of fifty times the
+ * preset's resistance (0.27 kW to give, 0.19 kW to take, 0.32 kW of loads)
+ * and an hour's standstill in one step, over which the SoC window allows
+ * 0.31 kW either way. The levels are then spread over what the battery can
+ * take and the bus needs: the run completes, the ICE idling and charging a
+ * little, within the window, the audit balanced. A moving step that no
+ * machine can make names the speed limit it is beyond. */
+static void narrow_windows_at_rest(void **state) {
+  (void)state;
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  static const double t[] = {0.0, 3600.0}, vk[] = {0.0, 0.0};
+  hev_cycle *hour, *wltc;
+  assert_int_equal(hev_cycle_from_arrays(ctx, 2, t, vk, NULL, &hour), HEV_OK);
+  assert_int_equal(hev_cycle_builtin(ctx, "wltc3b", &wltc), HEV_OK);
+  for (int k = 0; k < 3; k++) {
+    hev_spec *s;
+    assert_int_equal(hev_spec_from_preset(ctx, k == 2 ? "parallel-mild-hatchback" : "parallel-full-suv", &s), HEV_OK);
+    if (k == 0) assert_int_equal(hev_spec_set(s, "battery.r0_factor", 50.0), HEV_OK);
+    double lo, hi;
+    assert_int_equal(hev_spec_get(s, "battery.soc_min", &lo), HEV_OK);
+    assert_int_equal(hev_spec_get(s, "battery.soc_max", &hi), HEV_OK);
+    hev_vehicle *v;
+    if (hev_vehicle_create(ctx, s, &v)) fail_msg("%s", hev_last_error(ctx));
+    hev_summary sum;
+    memset(&sum, 0, sizeof sum);
+    sum.struct_size = sizeof sum;
+    if (hev_run(v, k == 0 ? wltc : hour, NULL, &sum, NULL, NULL)) fail_msg("case %d: %s", k, hev_vehicle_error(v));
+    assert_true(sum.soc_end >= lo - 1e-9 && sum.soc_end <= hi + 1e-9);
+    assert_true(sum.audit_residual_rel < 1e-9);
+    if (k > 0) assert_true(sum.ice_on_time_s == 3600.0 && sum.fuel_g > 0.0); /* it idles, charging */
+    hev_vehicle_destroy(v);
+    hev_spec_destroy(s);
+  }
+  hev_spec *s;
+  assert_int_equal(hev_spec_from_preset(ctx, "parallel-full-suv", &s), HEV_OK);
+  assert_int_equal(hev_spec_set(s, "em.p2.reduction", 50.0), HEV_OK);
+  hev_vehicle *v;
+  if (hev_vehicle_create(ctx, s, &v)) fail_msg("%s", hev_last_error(ctx));
+  assert_int_equal(hev_run(v, wltc, NULL, NULL, NULL, NULL), HEV_ERR_SIMULATION);
+  CONTAINS(hev_vehicle_error(v), "; em.p2 turns at ");
+  CONTAINS(hev_vehicle_error(v), "rpm, above em.p2.max_speed_rpm (7000) (wheel.radius_m, final_drive.ratio, "
+                                 "gearbox.ratios and the machines' reduction set these speeds)");
+  hev_vehicle_destroy(v);
+  hev_spec_destroy(s);
+  hev_cycle_destroy(hour);
+  hev_cycle_destroy(wltc);
   hev_context_destroy(ctx);
 }
 
@@ -653,6 +705,7 @@ int main(void) {
     cmocka_unit_test(braking_at_the_bottom_of_the_window),
     cmocka_unit_test(audit_without_fuel),
     cmocka_unit_test(no_operating_point_names_the_window),
+    cmocka_unit_test(narrow_windows_at_rest),
     cmocka_unit_test(heavy_braking_shared_with_the_brakes),
     cmocka_unit_test(charge_depleting_run),
     cmocka_unit_test(callers_of_older_headers),
