@@ -4,6 +4,7 @@
 #include "core/decimal.h"
 
 #include <ctype.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -97,4 +98,12 @@ int hev__parse_number(const char *text, double *out) {
   memcpy(buf, text, n);
   buf[n] = '\0';
   return hev__decimal(buf, out);
+}
+
+void hev__fmt_exact(char *buf, size_t size, double x) {
+  static const int digits[] = {10, 15, 16, 17};
+  for (size_t i = 0; i < sizeof digits / sizeof digits[0]; i++) {
+    snprintf(buf, size, "%.*g", digits[i], x);
+    if (!isfinite(x) || strtod(buf, NULL) == x) return;
+  }
 }

@@ -60,6 +60,11 @@ hev__err *hev__ctx_err(hev_context *ctx);
  * trailing blanks allowed. Returns its hev__decimal_status (0: read). */
 int hev__parse_number(const char *text, double *out);
 
+/* x as the shortest of %.10g, %.15g, %.16g and %.17g that reads back as x,
+ * for messages: a value refused for a rule never prints as one that obeys
+ * it (49.99999999999999 against ">= 50"). */
+void hev__fmt_exact(char *buf, size_t size, double x);
+
 /* The spec key prefix of each machine position, by enum hev_em_position
  * ("em.p0" .. "em.p4r"): one table for every message that names a machine. */
 extern const char *const hev__em_key_prefix[HEV_EM_COUNT];

@@ -53,10 +53,7 @@ void hev__cycle_free(struct hev_cycle *c) {
   hev__free(&a, c);
 }
 
-void hev__cycle_fmt_num(char *buf, size_t size, double x) {
-  snprintf(buf, size, "%.15g", x);
-  if (isfinite(x) && strtod(buf, NULL) != x) snprintf(buf, size, "%.17g", x);
-}
+void hev__cycle_fmt_num(char *buf, size_t size, double x) { hev__fmt_exact(buf, size, x); }
 
 void hev__cycle_slopes_from_samples(struct hev_cycle *c) {
   for (int32_t k = 0; k + 1 < c->n; k++)

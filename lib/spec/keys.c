@@ -35,13 +35,13 @@ int32_t hev__key_choice(const hev__key *k, const char *word) {
 int hev__key_check_number(const hev__key *k, double v, hev__err *err) {
   if (!isfinite(v)) return hev__fail(err, HEV_ERR_RANGE, "%s: must be a finite number, got %g", k->name, v);
   int minx = (k->flags & HEV__MINX) != 0, maxx = (k->flags & HEV__MAXX) != 0;
+  char got[32]; /* digits enough that a refused value never reads as one in range */
+  hev__fmt_exact(got, sizeof got, v);
   if (minx ? !(v > k->min) : !(v >= k->min))
-    return hev__fail(err, HEV_ERR_RANGE, "%s: must be %s %.10g, got %.10g", k->name, minx ? ">" : ">=",
-                     k->min, v);
+    return hev__fail(err, HEV_ERR_RANGE, "%s: must be %s %.10g, got %s", k->name, minx ? ">" : ">=", k->min, got);
   if (maxx ? !(v < k->max) : !(v <= k->max))
-    return hev__fail(err, HEV_ERR_RANGE, "%s: must be %s %.10g, got %.10g", k->name, maxx ? "<" : "<=",
-                     k->max, v);
+    return hev__fail(err, HEV_ERR_RANGE, "%s: must be %s %.10g, got %s", k->name, maxx ? "<" : "<=", k->max, got);
   if ((k->flags & HEV__INT) && v != floor(v))
-    return hev__fail(err, HEV_ERR_RANGE, "%s: must be a whole number, got %.10g", k->name, v);
+    return hev__fail(err, HEV_ERR_RANGE, "%s: must be a whole number, got %s", k->name, got);
   return HEV_OK;
 }

@@ -163,6 +163,11 @@ static void setters(void **state) {
   assert_int_equal(hev_spec_from_preset(ctx, "conventional", &s), HEV_OK);
   assert_int_equal(hev_spec_set(s, "mass_kg", -5), HEV_ERR_RANGE);
   assert_string_equal(hev_spec_error(s), "mass_kg: must be >= 50, got -5");
+  /* a refused value prints with the digits that tell it from the bound */
+  assert_int_equal(hev_spec_set(s, "mass_kg", 49.99999999999999), HEV_ERR_RANGE);
+  assert_string_equal(hev_spec_error(s), "mass_kg: must be >= 50, got 49.99999999999999");
+  assert_int_equal(hev_spec_set(s, "mass_kg", nextafter(60000.0, 1e9)), HEV_ERR_RANGE);
+  assert_string_equal(hev_spec_error(s), "mass_kg: must be <= 60000, got 60000.00000000001");
   assert_double_near(get(s, "mass_kg"), 1500.0, 0.0); /* unchanged */
   assert_int_equal(hev_spec_set(s, "mass_kg", NAN), HEV_ERR_RANGE);
   CONTAINS(hev_spec_error(s), "mass_kg: must be a finite number, got nan");
