@@ -274,6 +274,11 @@ static int control_valid(const struct hev_spec *s, hev__err *err) {
   return HEV_OK;
 }
 
+int hev__spec_ice_geared(const struct hev_spec *s) {
+  int32_t arch = hev__spec_choice(s, HEV__K_ARCHITECTURE);
+  return arch == HEV__ARCH_CONVENTIONAL || arch == HEV__ARCH_PARALLEL || arch == HEV__ARCH_SERIES_PARALLEL;
+}
+
 int hev__spec_validate_components(const struct hev_spec *s, hev__err *err) {
   int st;
   hev__layout layout;
@@ -289,8 +294,15 @@ int hev__spec_validate_components(const struct hev_spec *s, hev__err *err) {
     return hev__fail(err, HEV_ERR_INCONSISTENT, "%s: the machine on the sun gear is coupled by planetary.sun_reduction; "
                      "give that instead", hev__keys[s->slot[red].set ? red : cpl].name);
   if (arch == HEV__ARCH_CONVENTIONAL &&
-      (st = unused_keys(s, HEV__K_DCDC_EFF, 2, "a conventional vehicle has no HV bus", "architecture is conventional",
-                        err)))
+      ((st = unused_keys(s, HEV__K_DCDC_EFF, 2, "a conventional vehicle has no HV bus", "architecture is conventional",
+                         err)) ||
+       (st = unused_keys(s, HEV__K_ECMS_S, HEV__K_ICEM_WARM_POWER - HEV__K_ECMS_S + 1,
+                         "a conventional vehicle has no hybrid controller (ECMS, supervisor, ICE manager)",
+                         "architecture is conventional", err))))
+    return st;
+  if (!hev__spec_ice_geared(s) &&
+      (st = unused_keys(s, HEV__K_CLUTCH_LAUNCH, 2, "the ICE never drives the wheels through a clutch and the gearbox",
+                        "architecture is series or power_split", err)))
     return st;
   for (int32_t pos = 0; pos < HEV_EM_COUNT; pos++) {
     if (!hev__spec_has_em(s, pos)) {

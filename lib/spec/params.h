@@ -16,6 +16,10 @@
 
 /* 1 if the vehicle has a machine at position pos (rated power > 0). */
 int hev__spec_has_em(const struct hev_spec *s, int32_t pos);
+/* 1 if the ICE drives the wheels through a clutch and the gearbox (a
+ * conventional vehicle, a parallel or series-parallel hybrid): else the
+ * gear-selection and launch rules and the clutch keys do not apply. */
+int hev__spec_ice_geared(const struct hev_spec *s);
 /* 1 if the vehicle has a traction battery (nominal energy > 0). */
 int hev__spec_has_battery(const struct hev_spec *s);
 

@@ -134,6 +134,26 @@ static void rules_between_keys(void **state) {
   CONTAINS(hev_last_error(ctx), "ambient_C: 40 is above ice.thermal.thermostat_C (30)");
   assert_int_equal(hev_spec_from_json(ctx, "{\"ice\": {\"initial_temperature_C\": 90}}", &s), HEV_OK); /* at it */
   hev_spec_destroy(s);
+  /* keys of what the vehicle lacks are refused, not ignored: a conventional
+   * vehicle's controller keys, a power split's or series drive's clutch */
+  assert_int_equal(hev_spec_from_json(ctx, "{\"supervisor\": {\"max_ep_kW\": 5}}", &s), HEV_ERR_INCONSISTENT);
+  CONTAINS(hev_last_error(ctx), "supervisor.max_ep_kW: given, but a conventional vehicle has no hybrid controller "
+                                "(ECMS, supervisor, ICE manager) (architecture is conventional)");
+  assert_int_equal(hev_spec_from_json(ctx, "{\"base\": \"powersplit-full-hatchback\", \"clutch\": {\"disconnect\": \"no\"}}",
+                                      &s),
+                   HEV_ERR_INCONSISTENT);
+  CONTAINS(hev_last_error(ctx), "clutch.disconnect: given, but the ICE never drives the wheels through a clutch and "
+                                "the gearbox (architecture is series or power_split)");
+  /* and the gear-selection rules do not bind them: an ICE of 1000 rpm rated
+   * speed below gearbox.shift_min_speed_rpm (1150) */
+  assert_int_equal(hev_spec_from_json(ctx, "{\"base\": \"powersplit-full-hatchback\", \"ice\": {\"rated_speed_rpm\": 1000, "
+                                           "\"idle_speed_rpm\": 800}}",
+                                      &s),
+                   HEV_OK);
+  hev_spec_destroy(s);
+  assert_int_equal(hev_spec_from_json(ctx, "{\"ice\": {\"rated_speed_rpm\": 1000, \"idle_speed_rpm\": 800}}", &s),
+                   HEV_ERR_INCONSISTENT); /* a conventional vehicle's gears still must */
+  CONTAINS(hev_last_error(ctx), "gearbox.shift_min_speed_rpm");
   assert_int_equal(hev_spec_from_json(ctx, "{\"ice\": {\"fuel_map\": {\"speed_rpm\": [1000, 2000]}}}", &s),
                    HEV_ERR_INCONSISTENT);
   CONTAINS(hev_last_error(ctx), "give all three or none (1 given)");
