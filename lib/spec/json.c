@@ -101,6 +101,10 @@ static int set_value(const loader *L, const char *key, json_t *v) {
     L->seen[id] = 1;
   }
   int st;
+  if (json_is_null(v)) { /* null: as if never given (a base preset's value undone), as hev_spec_unset */
+    hev__spec_unset(L->spec, id);
+    return HEV_OK;
+  }
   switch (k->type) {
     case HEV_PARAM_NUMBER:
       if (!json_is_number(v))

@@ -190,11 +190,15 @@ int hev__spec_layout(const struct hev_spec *s, hev__layout *l, hev__err *err) {
 
 /* Keys of a component that is not there would be silently ignored: say so,
  * and why (`because`: what makes it absent, e.g. "battery.energy_kWh is 0"). */
+/* A key a base preset gives is "given" too: how to take it back. */
+#define UNSET_HINT "; if a base preset gives it, null in the vehicle file (or hev_spec_unset) takes it back"
+
 static int unused_keys(const struct hev_spec *s, int32_t first, int32_t count, const char *what, const char *because,
                        hev__err *err) {
   for (int32_t id = first; id < first + count; id++)
     if (s->slot[id].set)
-      return hev__fail(err, HEV_ERR_INCONSISTENT, "%s: given, but %s (%s)", hev__keys[id].name, what, because);
+      return hev__fail(err, HEV_ERR_INCONSISTENT, "%s: given, but %s (%s)" UNSET_HINT, hev__keys[id].name, what,
+                       because);
   return HEV_OK;
 }
 
@@ -314,7 +318,7 @@ int hev__spec_validate_components(const struct hev_spec *s, hev__err *err) {
       continue;
     }
     if (s->slot[HEV__EM_KEY(pos, MAP_EFF)].set && s->slot[HEV__EM_KEY(pos, PEAK_EFF)].set)
-      return hev__fail(err, HEV_ERR_INCONSISTENT, "%s: given, but a user map (%s) sets the efficiency itself",
+      return hev__fail(err, HEV_ERR_INCONSISTENT, "%s: given, but a user map (%s) sets the efficiency itself" UNSET_HINT,
                        hev__keys[HEV__EM_KEY(pos, PEAK_EFF)].name, hev__keys[HEV__EM_KEY(pos, MAP_EFF)].name);
     if ((st = derived_keys_in_range(s, HEV__EM_KEY(pos, POWER), HEV__EM_KEY(pos, PEAK_EFF), err))) return st;
     hev__em_params ep;
@@ -326,7 +330,7 @@ int hev__spec_validate_components(const struct hev_spec *s, hev__err *err) {
   if (!hev__spec_has_battery(s)) {
     if (s->slot[HEV__K_BAT_CHEM].set)
       return hev__fail(err, HEV_ERR_INCONSISTENT, "battery.chemistry: given, but the vehicle has no traction battery "
-                       "(battery.energy_kWh is 0)");
+                       "(battery.energy_kWh is 0)" UNSET_HINT);
     if (hybrid)
       return hev__fail(err, HEV_ERR_INCONSISTENT,
                        "battery.energy_kWh: a %s hybrid needs a traction battery (give its nominal energy)",

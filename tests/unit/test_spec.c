@@ -134,6 +134,24 @@ static void rules_between_keys(void **state) {
   CONTAINS(hev_last_error(ctx), "ambient_C: 40 is above ice.thermal.thermostat_C (30)");
   assert_int_equal(hev_spec_from_json(ctx, "{\"ice\": {\"initial_temperature_C\": 90}}", &s), HEV_OK); /* at it */
   hev_spec_destroy(s);
+  /* null takes a base preset's key back: a user map of P2's efficiency on a
+   * preset that gives its peak efficiency */
+  static const char *const user_map =
+      "\"map\": {\"speed_rpm\": [0, 16000], \"torque_Nm\": [0, 300], \"efficiency\": [0.9, 0.9, 0.9, 0.9]}";
+  char doc[512];
+  snprintf(doc, sizeof doc, "{\"base\": \"parallel-full-suv\", \"em\": {\"p2\": {%s}}}", user_map);
+  assert_int_equal(hev_spec_from_json(ctx, doc, &s), HEV_ERR_INCONSISTENT);
+  CONTAINS(hev_last_error(ctx), "em.p2.peak_efficiency: given, but a user map (em.p2.map.efficiency) sets the "
+                                "efficiency itself; if a base preset gives it, null in the vehicle file (or "
+                                "hev_spec_unset) takes it back");
+  snprintf(doc, sizeof doc, "{\"base\": \"parallel-full-suv\", \"em\": {\"p2\": {\"peak_efficiency\": null, %s}}}",
+           user_map);
+  assert_int_equal(hev_spec_from_json(ctx, doc, &s), HEV_OK);
+  hev_spec_destroy(s);
+  /* null on a key nobody gave is no error: the default stays */
+  assert_int_equal(hev_spec_from_json(ctx, "{\"mass_kg\": null}", &s), HEV_OK);
+  assert_double_near(get(s, "mass_kg"), 1500.0, 0.0);
+  hev_spec_destroy(s);
   /* keys of what the vehicle lacks are refused, not ignored: a conventional
    * vehicle's controller keys, a power split's or series drive's clutch */
   assert_int_equal(hev_spec_from_json(ctx, "{\"supervisor\": {\"max_ep_kW\": 5}}", &s), HEV_ERR_INCONSISTENT);
