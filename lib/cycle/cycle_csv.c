@@ -47,8 +47,11 @@ typedef struct parse_state {
   hev__err *err;
   const char *file; /* as shown in messages */
   int status;       /* first failure; parsing stops there */
-  int32_t line;     /* physical line being fed, 1-based */
+  int32_t line;     /* physical line being fed, 1-based; lines end at LF, CR or CRLF */
+  int after_cr;     /* the last line ended at a CR: an LF right after it ends no other */
   int32_t row_line; /* line on which the current row started */
+  int in_row;       /* bytes of a row fed since the last row's end (a quoted field may span lines) */
+  int32_t open_line; /* where that row began */
   int header_done;
   int32_t header_line;
   int32_t nfields; /* fields seen so far in the current row */
@@ -261,6 +264,7 @@ static void on_row(int c, void *data) {
   else
     header_end(st);
   st->nfields = 0;
+  st->in_row = 0;
 }
 
 /* libcsv grows its field buffer with realloc and has no opaque pointer for
@@ -275,11 +279,18 @@ static void *refuse_realloc(void *p, size_t n) {
 
 static void keep_buffer(void *p) { (void)p; }
 
-/* Feed one block to libcsv, line by line, so that callbacks know their line. */
+/* Feed one block to libcsv, line by line, so that callbacks know their line
+ * (libcsv ends rows at LF, CR or CRLF; so do the line numbers). */
 static void feed(parse_state *st, struct csv_parser *p, const char *buf, size_t n) {
   while (n > 0 && st->status == HEV_OK) {
-    const char *nl = memchr(buf, '\n', n);
-    size_t len = nl ? (size_t)(nl - buf) + 1 : n;
+    size_t len = 0;
+    while (len < n && buf[len] != '\n' && buf[len] != '\r') len++;
+    int eol = len < n;
+    if (!st->in_row && len > 0) { /* a row's first bytes: where an unterminated quote is reported */
+      st->in_row = 1;
+      st->open_line = st->line;
+    }
+    if (eol) len++;
     if (csv_parse(p, buf, len, on_field, on_row, st) != len && st->status == HEV_OK) {
       int e = csv_error(p);
       if (e == CSV_ENOMEM || e == CSV_ETOOBIG)
@@ -289,7 +300,13 @@ static void feed(parse_state *st, struct csv_parser *p, const char *buf, size_t 
         st->status = hev__fail(st->err, HEV_ERR_PARSE, "%s:%ld: malformed CSV: %s", st->file,
                                (long)st->line, csv_strerror(e));
     }
-    if (nl) st->line++;
+    if (eol) {
+      char end = buf[len - 1];
+      if (end == '\r' || !st->after_cr || len > 1) st->line++;
+      st->after_cr = end == '\r';
+    } else {
+      st->after_cr = 0;
+    }
     buf += len;
     n -= len;
   }
@@ -423,7 +440,7 @@ int hev__cycle_csv_load(const hev__alloc *a, hev__err *err, const char *path,
     st.status = hev__fail(err, HEV_ERR_IO, "%s: read error: %s", shown, strerror(errno));
   if (st.status == HEV_OK && csv_fini(&p, on_field, on_row, &st) != 0 && st.status == HEV_OK)
     st.status = hev__fail(err, HEV_ERR_PARSE, "%s:%ld: unterminated quoted field", shown,
-                          (long)st.row_line);
+                          (long)(st.in_row ? st.open_line : st.row_line));
   fclose(f);
   csv_free(&p);
   hev__free(a, fieldbuf);

@@ -544,6 +544,10 @@ static const csv_case csv_cases[] = {
      {"err_steep_altitude.csv:3:3 (altitude_m)", "within +-100 %", "got 492.468529477"}},
     {"err_unterminated_quote.csv", HEV_ERR_PARSE,
      {"err_unterminated_quote.csv:3:", "unterminated", NULL}},
+    /* the row that never ends begins on line 4, after the last complete row */
+    {"err_quote_at_line_start.csv", HEV_ERR_PARSE, {"err_quote_at_line_start.csv:4:", "unterminated", NULL}},
+    /* lines end at CR too, as the rows do */
+    {"err_cr_lines.csv", HEV_ERR_PARSE, {"err_cr_lines.csv:3:2 (speed_kmh)", "not a number", "'fast'"}},
 };
 
 static void test_csv_errors(void **state) {
