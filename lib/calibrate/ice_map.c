@@ -24,11 +24,16 @@ static int check_samples(int64_t n, const double *w, const double *t, const doub
     if (f[k] < 0.0)
       return hev__fail(err, HEV_ERR_RANGE, "sample %lld: fuel_g_per_s must be >= 0, got %g", (long long)k + 1, f[k]);
     double brake_W = t[k] * w[k] * (3.14159265358979323846 / 30.0), fuel_W = f[k] * lhv;
+    if (brake_W > 0.0 && fuel_W == 0.0)
+      return hev__fail(err, HEV_ERR_RANGE,
+                       "sample %lld: brake power %g kW (torque_Nm x speed_rpm) with no fuel (fuel_g_per_s 0): an "
+                       "engine giving power burns fuel; a motored or fuel-cut point has torque <= 0",
+                       (long long)k + 1, brake_W / 1000.0);
     if (brake_W > 0.0 && brake_W >= HEV__FIT_MAX_EFFICIENCY * fuel_W)
       return hev__fail(err, HEV_ERR_RANGE,
                        "sample %lld: brake power %g kW (torque_Nm x speed_rpm) is %.3g of the fuel power %g kW: no "
                        "engine reaches %g; are the units right (fuel in g/s, speed in rpm, torque in N*m)?",
-                       (long long)k + 1, brake_W / 1000.0, fuel_W > 0.0 ? brake_W / fuel_W : INFINITY, fuel_W / 1000.0,
+                       (long long)k + 1, brake_W / 1000.0, brake_W / fuel_W, fuel_W / 1000.0,
                        HEV__FIT_MAX_EFFICIENCY);
   }
   return HEV_OK;

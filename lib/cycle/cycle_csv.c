@@ -71,11 +71,21 @@ typedef struct parse_state {
   int32_t caprows;
 } parse_state;
 
-/* Field text as a C string for messages, cut to TEXT_MAX - 1 bytes. */
+/* Field text as a C string for messages, cut to TEXT_MAX - 1 bytes; a byte
+ * outside printable ASCII (a NUL, a stray 0xff) as \xNN, so that the
+ * message shows the field whole and stays text. */
 static void quote_text(char *dst, const char *s, size_t len) {
-  if (len >= TEXT_MAX) len = TEXT_MAX - 1;
-  memcpy(dst, s, len);
-  dst[len] = '\0';
+  size_t k = 0;
+  for (size_t i = 0; i < len; i++) {
+    unsigned char ch = (unsigned char)s[i];
+    int plain = ch >= 0x20 && ch < 0x7f;
+    if (k + (plain ? 1 : 4) > TEXT_MAX - 1) break;
+    if (plain)
+      dst[k++] = (char)ch;
+    else
+      k += (size_t)snprintf(dst + k, TEXT_MAX - k, "\\x%02x", ch);
+  }
+  dst[k] = '\0';
 }
 
 static int fail_field(parse_state *st, int32_t field, int status, const char *fmt, ...)
@@ -352,12 +362,15 @@ static int build(parse_state *st, const char *name, struct hev_cycle **out) {
     double dh = 0.0, ds = 0.0;
     int32_t k = hev__cycle_slopes_from_altitude(c, alt, &dh, &ds);
     if (k >= 0) {
-      char a[32], b[32];
-      snprintf(a, sizeof a, "%.6g", dh);
+      char a[80], b[32];
+      if (isfinite(dh))
+        snprintf(a, sizeof a, "by %.6g m", dh);
+      else /* beyond a double: the two altitudes say it */
+        snprintf(a, sizeof a, "from %.6g m to %.6g m", alt[k], alt[k + 1]);
       snprintf(b, sizeof b, "%.6g", ds);
       hev__cycle_free(c);
       return hev__fail(st->err, HEV_ERR_CYCLE,
-                       "%s:%ld:%ld (altitude_m): altitude changes by %s m over %s m travelled "
+                       "%s:%ld:%ld (altitude_m): altitude changes %s over %s m travelled "
                        "since line %ld; the rise must be smaller than the distance",
                        st->file, (long)st->rows[k + 1].line, (long)st->q_field[Q_EXTRA] + 1, a,
                        b, (long)st->rows[k].line);

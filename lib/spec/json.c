@@ -163,8 +163,8 @@ static int walk(const loader *L, json_t *obj, const char *prefix) {
     if (len < 0 || (size_t)len >= sizeof key)
       return hev__fail(L->err, HEV_ERR_KEY, "%s: key '%s%s' is too long", L->path, prefix, name);
     int st;
-    if (json_is_object(v) && json_object_size(v) == 0 && !is_group(key))
-      st = set_value(L, key, v); /* sets nothing: a key given an object, or no key at all; either is refused */
+    if (json_is_object(v) && (json_object_size(v) == 0 || hev__key_find(key) >= 0) && !is_group(key))
+      st = set_value(L, key, v); /* a key given an object, or no key at all: either is refused, naming it */
     else
       st = json_is_object(v) ? walk(L, v, key) : set_value(L, key, v);
     if (st) return st;

@@ -47,6 +47,8 @@ hev_samples_refused(ice tiny.csv "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\
                     "tiny.csv:3:2 (torque_Nm): 1e-400 is below the smallest nonzero number read (2.2e-308)")
 hev_samples_refused(ice hex.csv "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\n0x10,60,1.3\n"
                     "hex.csv:3:1 (speed_rpm): not a decimal number: '0x10'")
+hev_samples_refused(ice nofuel.csv "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,0\n1200,60,1.3\n"
+                    "nofuel.csv: sample 1: brake power 5.23599 kW (torque_Nm x speed_rpm) with no fuel")
 hev_samples_refused(ice few.csv "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\n2000,80,2.0\n"
                     "2 samples are too few for a 10 x 10 grid")
 hev_exec(u 2 calibrate motor x.csv)

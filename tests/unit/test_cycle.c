@@ -546,6 +546,11 @@ static const csv_case csv_cases[] = {
      {"err_unterminated_quote.csv:3:", "unterminated", NULL}},
     /* the row that never ends begins on line 4, after the last complete row */
     {"err_quote_at_line_start.csv", HEV_ERR_PARSE, {"err_quote_at_line_start.csv:4:", "unterminated", NULL}},
+    /* a byte that is no text is shown escaped, the field whole */
+    {"err_nul_byte.csv", HEV_ERR_PARSE, {"err_nul_byte.csv:3:2 (speed_kmh)", "not a number", "'1\\x00'"}},
+    /* a rise beyond a double names the two altitudes, not "inf" */
+    {"err_altitude_overflow.csv", HEV_ERR_CYCLE,
+     {"err_altitude_overflow.csv:3:3 (altitude_m)", "altitude changes from -1e+308 m to 1e+308 m over", NULL}},
     /* lines end at CR too, as the rows do */
     {"err_cr_lines.csv", HEV_ERR_PARSE, {"err_cr_lines.csv:3:2 (speed_kmh)", "not a number", "'fast'"}},
 };

@@ -103,6 +103,9 @@ static void bad_values_name_key_value_rule_and_position(void **state) {
   CONTAINS(hev_last_error(ctx), "1:2: unknown key 'roadlod'");
   assert_int_equal(hev_spec_from_json(ctx, "{\"mass_kg\": {}}", &s), HEV_ERR_TYPE);
   CONTAINS(hev_last_error(ctx), "mass_kg: must be a number, got an object");
+  /* a key given a non-empty object is the key's wrong type, not "unknown key 'mass_kg.x'" */
+  assert_int_equal(hev_spec_from_json(ctx, "{\"mass_kg\": {\"x\": 1}}", &s), HEV_ERR_TYPE);
+  CONTAINS(hev_last_error(ctx), "mass_kg: must be a number, got an object");
   assert_int_equal(hev_spec_from_json(ctx, "{\"gearbox\": {\"ratios\": {}}}", &s), HEV_ERR_TYPE);
   CONTAINS(hev_last_error(ctx), "gearbox.ratios: must be an array of numbers, got an object");
   assert_int_equal(hev_spec_from_json(ctx, "{\"x\": {\"y\": {}}}", &s), HEV_ERR_KEY);
