@@ -496,8 +496,12 @@ static void run_row(const engine *e, worker *w, const hev__fleet_row *row, row_o
                hev__fleet_reader_malformed(r, row));
   } else if (!whole) {
     st = HEV_ERR_PARSE;
-    snprintf(msg, sizeof msg, "row %lld: %d field%s, the header has %d", (long long)row->number, (int)row->n_fields,
-             row->n_fields == 1 ? "" : "s", (int)e->n_in);
+    if (id[0])
+      snprintf(msg, sizeof msg, "row %lld (id '%s'): %d field%s, the header has %d", (long long)row->number, id,
+               (int)row->n_fields, row->n_fields == 1 ? "" : "s", (int)e->n_in);
+    else
+      snprintf(msg, sizeof msg, "row %lld: %d field%s, the header has %d", (long long)row->number,
+               (int)row->n_fields, row->n_fields == 1 ? "" : "s", (int)e->n_in);
   } else if (!id[0]) {
     st = HEV_ERR_PARSE;
     snprintf(msg, sizeof msg, "row %lld: column 'id' is empty", (long long)row->number);

@@ -188,7 +188,7 @@ static void bad_rows_are_reported_and_good_ones_finished(void **state) {
       {5, "key", "row 5 (id 'bad-key'), column 'no.such_key' = '3': unknown parameter key"},
       {6, "io", "row 6 (id 'missing'), column 'base' = 'no_such_file.json': "},
       {9, "parse", "row 9: column 'id' is empty"},
-      {10, "parse", "row 10: 2 fields, the header has 5"},
+      {10, "parse", "row 10 (id 'short'): 2 fields, the header has 5"},
       {11, "type", "row 11 (id 'bad-text'), column 'mass_kg' = 'heavy': "},
   };
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
@@ -729,7 +729,7 @@ static void a_failed_procedure_is_named_once(void **state) {
   assert_non_null(text);
   CONTAINS(text, "row 1 (id 'hev'), phev-wltp: the vehicle is not charged off-vehicle");
   assert_null(strstr(text, "phev-wltp: phev-wltp:"));
-  CONTAINS(text, "row 2: 1 field, the header has 2"); /* and a row of one field is one field */
+  CONTAINS(text, "row 2 (id 'lonely'): 1 field, the header has 2"); /* and a row of one field is one field */
   free(text);
 }
 
