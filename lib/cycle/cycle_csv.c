@@ -306,6 +306,11 @@ static void feed(parse_state *st, struct csv_parser *p, const char *buf, size_t 
       if (e == CSV_ENOMEM || e == CSV_ETOOBIG)
         st->status = hev__fail(st->err, HEV_ERR_PARSE, "%s:%ld: field longer than %d bytes",
                                st->file, (long)st->line, FIELD_MAX);
+      else if (e == CSV_EPARSE) /* libcsv's strict mode: a stray quote */
+        st->status = hev__fail(st->err, HEV_ERR_PARSE,
+                               "%s:%ld:%ld: malformed CSV: a quote inside an unquoted field, or text after a "
+                               "closing quote (quote the whole field and double the quotes in it)",
+                               st->file, (long)st->line, (long)st->nfields + 1);
       else
         st->status = hev__fail(st->err, HEV_ERR_PARSE, "%s:%ld: malformed CSV: %s", st->file,
                                (long)st->line, csv_strerror(e));

@@ -551,6 +551,9 @@ static const csv_case csv_cases[] = {
     /* a rise beyond a double names the two altitudes, not "inf" */
     {"err_altitude_overflow.csv", HEV_ERR_CYCLE,
      {"err_altitude_overflow.csv:3:3 (altitude_m)", "altitude changes from -1e+308 m to 1e+308 m over", NULL}},
+    /* libcsv's strict mode: the line, the field and what to do */
+    {"err_stray_quote.csv", HEV_ERR_PARSE,
+     {"err_stray_quote.csv:3:2: malformed CSV", "a quote inside an unquoted field", "double the quotes"}},
     /* lines end at CR too, as the rows do */
     {"err_cr_lines.csv", HEV_ERR_PARSE, {"err_cr_lines.csv:3:2 (speed_kmh)", "not a number", "'fast'"}},
 };
