@@ -233,6 +233,30 @@ int hev__spec_set_num(struct hev_spec *s, int32_t id, double v, hev__err *err) {
   return HEV_OK;
 }
 
+/* The offset of the first byte of v that does not begin or continue a
+ * well-formed UTF-8 sequence (RFC 3629: no overlong forms, no surrogates,
+ * at most U+10FFFF), or of its NUL if all do. */
+static size_t utf8_invalid_at(const char *v) {
+  const unsigned char *p = (const unsigned char *)v;
+  size_t i = 0;
+  while (p[i]) {
+    unsigned c = p[i];
+    int n = c < 0x80 ? 0 : c >= 0xc2 && c <= 0xdf ? 1 : c >= 0xe0 && c <= 0xef ? 2 : c >= 0xf0 && c <= 0xf4 ? 3 : -1;
+    if (n < 0) return i;
+    unsigned lo = 0x80, hi = 0xbf; /* the second byte's range, narrower after e0, ed, f0, f4 */
+    if (c == 0xe0) lo = 0xa0;
+    if (c == 0xed) hi = 0x9f;
+    if (c == 0xf0) lo = 0x90;
+    if (c == 0xf4) hi = 0x8f;
+    for (int k = 1; k <= n; k++) {
+      unsigned b = p[i + (size_t)k];
+      if (b < (k == 1 ? lo : 0x80) || b > (k == 1 ? hi : 0xbf)) return i;
+    }
+    i += (size_t)n + 1;
+  }
+  return i;
+}
+
 int hev__spec_set_str(struct hev_spec *s, int32_t id, const char *v, hev__err *err) {
   const hev__key *k = &hev__keys[id];
   if (k->type != HEV_PARAM_CHOICE && k->type != HEV_PARAM_STRING) return type_error(k, "text", err);
@@ -242,6 +266,11 @@ int hev__spec_set_str(struct hev_spec *s, int32_t id, const char *v, hev__err *e
   } else if (strlen(v) > 1000) {
     return hev__fail(err, HEV_ERR_RANGE, "%s: must be at most 1000 bytes long, got %zu", k->name,
                      strlen(v));
+  } else {
+    size_t at = utf8_invalid_at(v);
+    if (v[at]) /* a vehicle file's text is UTF-8 (JSON); so is the text set another way */
+      return hev__fail(err, HEV_ERR_TYPE, "%s: must be UTF-8 text, byte %zu (0x%02x) is not", k->name, at + 1,
+                       (unsigned)(unsigned char)v[at]);
   }
   char *copy = hev__strdup(&s->alloc, v);
   if (!copy) return hev__fail(err, HEV_ERR_NOMEM, "%s: out of memory", k->name);

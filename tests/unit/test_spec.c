@@ -253,6 +253,13 @@ static void setters(void **state) {
   double r[] = {4.0, NAN};
   assert_int_equal(hev_spec_set_array(s, "gearbox.ratios", r, 2), HEV_ERR_RANGE);
   assert_int_equal(hev_spec_set_array(s, "gearbox.ratios", NULL, 2), HEV_ERR_ARG);
+  /* text is UTF-8, as a vehicle file's JSON is: a stray byte, a surrogate or
+   * an overlong form is refused wherever the text comes from */
+  assert_int_equal(hev_spec_set_string(s, "name", "a\xff b"), HEV_ERR_TYPE);
+  assert_string_equal(hev_spec_error(s), "name: must be UTF-8 text, byte 2 (0xff) is not");
+  assert_int_equal(hev_spec_set_string(s, "name", "x\xed\xa0\x80"), HEV_ERR_TYPE); /* U+D800 */
+  assert_int_equal(hev_spec_set_string(s, "name", "\xc0\xaf"), HEV_ERR_TYPE);       /* overlong '/' */
+  assert_int_equal(hev_spec_set_string(s, "name", "Prius \xc2\xab4\xc2\xbb \xe6\x97\xa5 \xf0\x9f\x9a\x97"), HEV_OK);
   assert_int_equal(hev_spec_set_string(s, "name", "test car"), HEV_OK);
   const char *name;
   assert_int_equal(hev_spec_get_string(s, "name", &name), HEV_OK);
