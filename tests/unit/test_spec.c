@@ -259,7 +259,7 @@ static void setters(void **state) {
   assert_string_equal(hev_spec_error(s), "name: must be UTF-8 text, byte 2 (0xff) is not");
   assert_int_equal(hev_spec_set_string(s, "name", "x\xed\xa0\x80"), HEV_ERR_TYPE); /* U+D800 */
   assert_int_equal(hev_spec_set_string(s, "name", "\xc0\xaf"), HEV_ERR_TYPE);       /* overlong '/' */
-  assert_int_equal(hev_spec_set_string(s, "name", "Prius \xc2\xab4\xc2\xbb \xe6\x97\xa5 \xf0\x9f\x9a\x97"), HEV_OK);
+  assert_int_equal(hev_spec_set_string(s, "name", "Prius \xc2\xab" "4\xc2\xbb \xe6\x97\xa5 \xf0\x9f\x9a\x97"), HEV_OK);
   assert_int_equal(hev_spec_set_string(s, "name", "test car"), HEV_OK);
   const char *name;
   assert_int_equal(hev_spec_get_string(s, "name", &name), HEV_OK);
