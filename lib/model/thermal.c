@@ -3,6 +3,7 @@
 #include "model/thermal.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #define R_GAS_J_PER_MOL_K 8.314462618 /* CODATA 2018 */
@@ -45,10 +46,11 @@ int hev__thermal_build(hev__thermal_net *net, const hev__thermal_params *p, hev_
     g_sum[p->link_b[k]] += p->link_G_W_per_K[k];
   }
   net->max_step_s = INFINITY;
+  int32_t fastest = 0;
   for (int32_t i = 0; i < p->n_nodes; i++) {
     net->inv_capacity[i] = 1.0 / p->capacity_J_per_K[i];
     if (g_sum[i] > 0.0 && p->capacity_J_per_K[i] / g_sum[i] < net->max_step_s)
-      net->max_step_s = p->capacity_J_per_K[i] / g_sum[i];
+      net->max_step_s = p->capacity_J_per_K[i] / g_sum[i], fastest = i;
   }
   /* column j holds row j (the diagonal) and the rows i linked to j: d(dT_i/dt)/dT_j */
   int32_t n = 0;
@@ -61,11 +63,20 @@ int hev__thermal_build(hev__thermal_net *net, const hev__thermal_params *p, hev_
     }
   }
   net->col_start[p->n_nodes] = n;
-  if (net->max_step_s < HEV__THERMAL_MIN_TIME_CONSTANT_S)
+  if (net->max_step_s < HEV__THERMAL_MIN_TIME_CONSTANT_S) {
+    char which[96]; /* the node by its number (1 the ICE, 2 the battery, 3 on the user's) and its key */
+    if (fastest == HEV__THERMAL_ICE)
+      snprintf(which, sizeof which, "node 1, the ICE (ice.thermal.heat_capacity_kJ_per_K)");
+    else if (fastest == HEV__THERMAL_BATTERY)
+      snprintf(which, sizeof which, "node 2, the battery (battery.thermal.heat_capacity_kJ_per_K)");
+    else
+      snprintf(which, sizeof which, "node %d (thermal.nodes.heat_capacity_kJ_per_K[%d])", (int)fastest + 1,
+               (int)fastest - 2);
     return hev__fail(err, HEV_ERR_RANGE,
-                     "thermal network: a node's heat capacity over its conductances is %g s, the least is %g s "
+                     "thermal network: %s: its heat capacity over its conductances is %g s, the least is %g s "
                      "(merge so fast a node with its neighbour)",
-                     net->max_step_s, HEV__THERMAL_MIN_TIME_CONSTANT_S);
+                     which, net->max_step_s, HEV__THERMAL_MIN_TIME_CONSTANT_S);
+  }
   net->nnz = n;
   return HEV_OK;
 }

@@ -227,6 +227,7 @@ static void network_refusals(void **state) {
   p.link_G_W_per_K[0] = 1e9; /* 50 kJ/K over 1e9 W/K: 50 us */
   assert_int_equal(hev__thermal_build(&net, &p, &err), HEV_ERR_RANGE);
   CONTAINS(err.text, "the least is 0.001 s");
+  CONTAINS(err.text, "thermal network: node 3 (thermal.nodes.heat_capacity_kJ_per_K[0]): its heat capacity");
   p.link_G_W_per_K[0] = 1.0, p.capacity_J_per_K[3] = 0.0;
   assert_int_equal(hev__thermal_build(&net, &p, &err), HEV_ERR_RANGE);
   CONTAINS(err.text, "thermal node 4: heat capacity must be > 0");
