@@ -430,9 +430,7 @@ static void deepen(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column 
     gen_nodes(pt, hs, j_gen, c->w_ice, c);
     c->p_gen_max = 0.0;
     for (int32_t i = 0; i < c->n_gen; i++) c->p_gen_max += c->gen[i]->cap_gen;
-    /* mechanical power >= electrical (eq. 1): at most this is charged */
-    if (hs->idle_within_window)
-      c->p_gen_max = fmin(c->p_gen_max, fmax(0.0, hs->p_chg_max_W + hs->dcdc_hv_W + pt->eps.hv_aux_W));
+    if (hs->idle_fit) c->p_gen_max = fmin(c->p_gen_max, fmax(0.0, hs->idle_p_gen_W));
     break;
   }
   case HEV__COL_ELECTRIC:
@@ -693,6 +691,28 @@ void hev__hybrid_eval_replay(const hev__powertrain *pt, const hev__hybrid_step *
   r.battery_power_W = rec->battery_power_W;
   r.battery_chem_W = 0.0;
   battery_1(pt, hs, &r, op);
+}
+
+int hev__hybrid_idle_top(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column *cols, int32_t n_cols,
+                         double p_gen_W, double *battery_W, double *cap_W) {
+  hev__column *c = NULL;
+  for (int32_t i = 0; i < n_cols && !c; i++)
+    if (cols[i].kind == HEV__COL_IDLE && cols[i].n_levels > 1) c = &cols[i];
+  if (!c) return 0;
+  int32_t fit = hs->idle_fit;
+  double fit_W = hs->idle_p_gen_W;
+  hs->idle_fit = 0;
+  deepen(pt, hs, c); /* the machines' nodes are the step's: found again, not added */
+  *cap_W = c->p_gen_max;
+  hs->idle_fit = 1;
+  hs->idle_p_gen_W = p_gen_W;
+  deepen(pt, hs, c);
+  hev__op op;
+  hev__hybrid_eval(pt, hs, c, c->n_levels - 1, &op);
+  *battery_W = op.battery_power_W;
+  hs->idle_fit = fit;
+  hs->idle_p_gen_W = fit_W;
+  return 1;
 }
 
 void hev__hybrid_deepen(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column *c) {

@@ -276,11 +276,12 @@ typedef struct hev__hybrid_step {
    * power grid, the brakes taking what the machines cannot absorb), the
    * fallback when no braking candidate is feasible (docs/model/hybrid.md) */
   int32_t braking_ice_power;
-  /* set by the caller: at rest, the idle column's charging levels spread
-   * over what the battery can take and the bus needs, not over all the
-   * machines can take: the fallback when nothing at rest is feasible (a
-   * window its levels step over; docs/model/hybrid.md) */
-  int32_t idle_within_window;
+  /* set by the caller: at rest, the idle column's top charging level at
+   * idle_p_gen_W (its levels its fractions), not at all the machines can
+   * absorb: the fallback when nothing at rest is feasible, a battery window
+   * the levels miss (hev__hybrid_idle_top; docs/model/hybrid.md) */
+  int32_t idle_fit;
+  double idle_p_gen_W;
   int32_t n_traction, traction_ready;  /* traction_ready: the parts below computed (an outline counts them only) */
   hev__op traction[HEV__MAX_GEARS + 1]; /* series: the traction part of each gear */
   hev__cand trac_cand[HEV__MAX_GEARS + 1];
@@ -394,6 +395,13 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
 /* Column c of a step laid out in outline (hev__hybrid_columns_at) made
  * full, as HEV__LAYOUT_FULL would have made it; nothing if it is full. */
 void hev__hybrid_deepen(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column *c);
+/* At rest, with the step laid out (hev__hybrid_columns_at): the battery's
+ * terminal power when the machines on the idling ICE's shaft absorb p_gen_W
+ * from it (the idle column's top level at p_gen_W), into *battery_W, and
+ * the most they can absorb, into *cap_W. 0 if the step has no idle column
+ * (a vehicle without machines on the ICE's shaft). */
+int hev__hybrid_idle_top(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column *cols, int32_t n_cols,
+                         double p_gen_W, double *battery_W, double *cap_W);
 /* Candidate `level` (0 .. n_levels - 1) of column c, in full: machine
  * operating points (eqs. 1-6), the bus balance (eq. 7) and the battery's
  * answer (eqs. A7-A12). Infeasible candidates have feasible = 0. */

@@ -199,7 +199,7 @@ static int choose(struct hev_vehicle *v, const hev__demand *d, const hev__sup_de
   double s_per_lhv = s / pt->ice.lhv_J_per_g;
   int found = -1;
   /* a fallback's columns are not the step's records */
-  int memo = v->memo_on && !v->hstep->braking_ice_power && !v->hstep->idle_within_window;
+  int memo = v->memo_on && !v->hstep->braking_ice_power && !v->hstep->idle_fit;
   if (memo && hev__memo_seen(v->memo, v->memo_step, d)) {
     /* A step an earlier run of a charge-sustaining search costed: the
      * columns in outline, their records replayed, and only the chosen
@@ -387,14 +387,30 @@ static int hybrid_step(struct hev_vehicle *v, const hev__demand *d, double dt, d
     if (found) v->hop.brake_power_W = v->hop.wheel_power_W - d->power_W;
   }
   if (!found && d->speed_mps <= 0.0) {
-    /* At rest, and nothing is feasible: a battery window narrower than the
-     * idle column's charging levels step over (a long standstill step, over
-     * which the SoC window allows little power; a pack of high resistance).
-     * Its levels are then spread over what the battery can take and the bus
-     * needs. */
-    v->hstep->idle_within_window = 1;
-    found = choose(v, d, &sd, &id, soc, dt, s, &v->hop, &evaluated, &n_feasible);
-    v->hstep->idle_within_window = 0;
+    /* At rest, and nothing is feasible: a battery window that the idle
+     * column's charging levels (quarters of what the machines on the ICE's
+     * shaft can absorb) miss (a long standstill step, over which the SoC
+     * window allows little power; a pack of high resistance). The top level
+     * is then placed where the battery's power is mid-window, found by
+     * bisection on the machines' mechanical power (the battery's power falls
+     * as it rises: eq. 1, eq. 7), the other levels its fractions. */
+    hev__hybrid_step *hs = v->hstep;
+    double cold = hev__ice_cold_fuel_factor(&pt->thermal, v->ice_state.temperature_C);
+    int32_t n = hev__hybrid_columns_at(pt, d, soc, dt, cold, hs, v->cols, HEV__LAYOUT_OUTLINE);
+    double target = 0.5 * (hs->p_dis_max_W - hs->p_chg_max_W), bp = 0.0, cap = 0.0, lo = 0.0, hi = 0.0;
+    if (hev__hybrid_idle_top(pt, hs, v->cols, n, 0.0, &bp, &cap) && cap > 0.0) {
+      hi = cap;
+      for (int i = 0; i < 64 && hi - lo > 1e-9 * cap; i++) {
+        double p = 0.5 * (lo + hi);
+        hev__hybrid_idle_top(pt, hs, v->cols, n, p, &bp, &cap);
+        if (bp > target) lo = p; /* not enough: the battery still gives more than mid-window */
+        else hi = p;
+      }
+      hs->idle_fit = 1;
+      hs->idle_p_gen_W = 0.5 * (lo + hi);
+      found = choose(v, d, &sd, &id, soc, dt, s, &v->hop, &evaluated, &n_feasible);
+      hs->idle_fit = 0;
+    }
   }
   if (!found) { /* the battery's window named: the candidates' levels may step over a narrow one */
     char note[512];

@@ -328,11 +328,12 @@ static void audit_without_fuel(void **state) {
   hev_context_destroy(ctx);
 }
 
-/* A pack of 0.001 Ah cells can neither give the bus its loads at rest nor
- * take more than a few watts: the idle column's charging levels, even
- * spread over that window (the fallback below), step over it, and the step
- * is reported with the window and the loads, 0.3 kW / 0.925 (the LV load
- * over the DC/DC's efficiency) = 0.3243 kW. */
+/* A pack of 0.001 Ah cells can give and take only a few watts, against the
+ * bus's 0.32 kW of loads. At rest the fallback below places the idle
+ * column's top level mid-window; once the vehicle moves (step 12, at
+ * 0.1 km/h) no candidate's level falls inside the window, and the step is
+ * reported with the window and the loads, 0.3 kW / 0.925 (the LV load over
+ * the DC/DC's efficiency) = 0.3243 kW. */
 static void no_operating_point_names_the_window(void **state) {
   (void)state;
   hev_context *ctx;
@@ -347,7 +348,7 @@ static void no_operating_point_names_the_window(void **state) {
   assert_int_equal(hev_run(v, c, NULL, NULL, NULL, NULL), HEV_ERR_SIMULATION);
   const char *e = hev_vehicle_error(v), *give = strstr(e, "the battery can give ");
   double dis = -1.0, chg = -1.0, loads = -1.0;
-  if (!strstr(e, "step 1: no operating point at 0 km/h") || !give ||
+  if (!strstr(e, "step 12: no operating point at 0.1 km/h") || !give ||
       sscanf(give, "the battery can give %lf kW and take %lf kW, the bus's loads are %lf kW", &dis, &chg, &loads) != 3)
     fail_msg("%s", e);
   assert_double_near(loads, 0.3 / 0.925, 5e-5);
@@ -358,15 +359,15 @@ static void no_operating_point_names_the_window(void **state) {
   hev_context_destroy(ctx);
 }
 
-/* At rest, a battery window narrower than the idle column's charging levels
- * (each a quarter of what the machines on the ICE's shaft can absorb, kW)
- * used to stop the run with "no operating point": a pack of fifty times the
+/* At rest, a battery window that the idle column's charging levels (each a
+ * quarter of what the machines on the ICE's shaft can absorb, kW) miss used
+ * to stop the run with "no operating point": a pack of fifty times the
  * preset's resistance (0.27 kW to give, 0.19 kW to take, 0.32 kW of loads)
  * and an hour's standstill in one step, over which the SoC window allows
- * 0.31 kW either way. The levels are then spread over what the battery can
- * take and the bus needs: the run completes, the ICE idling and charging a
- * little, within the window, the audit balanced. A moving step that no
- * machine can make names the speed limit it is beyond. */
+ * 0.31 kW either way. The top level is then placed where the battery's
+ * power is mid-window: the run completes, the ICE idling and charging
+ * within the window, the audit balanced. A moving step that no machine can
+ * make names the speed limit it is beyond. */
 static void narrow_windows_at_rest(void **state) {
   (void)state;
   hev_context *ctx;
