@@ -33,7 +33,7 @@ void hev__free(const hev__alloc *a, void *ptr);
 char *hev__strdup(const hev__alloc *a, const char *s);
 
 /* Error text of one handle. */
-#define HEV__ERR_LEN 512
+#define HEV__ERR_LEN 1024
 typedef struct hev__err {
   char text[HEV__ERR_LEN];
 } hev__err;

@@ -53,13 +53,11 @@ hev__decimal_status hev__decimal(const char *text, double *out) {
     num = copy;
   }
   int saved = errno;
-  errno = 0;
   double x = strtod(num, NULL);
-  int range = errno == ERANGE;
-  errno = saved;
+  errno = saved; /* strtod's ERANGE says nothing the value does not: glibc sets it before rounding up to DBL_MIN */
   if (!isfinite(x)) return HEV__DECIMAL_NOT_FINITE;
-  /* strtod flags a result below DBL_MIN (0 or subnormal) with ERANGE */
-  if (nonzero && (range || fabs(x) < DBL_MIN)) return HEV__DECIMAL_UNDERFLOW;
+  /* nonzero digits that read as 0 or a subnormal */
+  if (nonzero && fabs(x) < DBL_MIN) return HEV__DECIMAL_UNDERFLOW;
   *out = x;
   return HEV__DECIMAL_OK;
 }

@@ -20,7 +20,7 @@ typedef enum hev__decimal_status {
 
 /* The smallest magnitude a nonzero decimal may have (DBL_MIN), as messages
  * quote it. */
-#define HEV__DECIMAL_MIN_TEXT "2.2e-308"
+#define HEV__DECIMAL_MIN_TEXT "2.2250738585072014e-308"
 
 /* Read the whole of text (NUL-terminated) as [+-]digits[.digits][(e|E)[+-]digits],
  * digits on at least one side of the point, independent of the C locale's

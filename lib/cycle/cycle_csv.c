@@ -71,15 +71,18 @@ typedef struct parse_state {
   int32_t caprows;
 } parse_state;
 
-/* Field text as a C string for messages, cut to TEXT_MAX - 1 bytes; a byte
- * outside printable ASCII (a NUL, a stray 0xff) as \xNN, so that the
- * message shows the field whole and stays text. */
+/* Field text as a C string for messages, in TEXT_MAX bytes, a cut marked
+ * "..."; a byte outside printable ASCII (a NUL, a stray 0xff) as \xNN, so
+ * that the message shows what the field holds and stays text. */
 static void quote_text(char *dst, const char *s, size_t len) {
   size_t k = 0;
   for (size_t i = 0; i < len; i++) {
     unsigned char ch = (unsigned char)s[i];
     int plain = ch >= 0x20 && ch < 0x7f;
-    if (k + (plain ? 1 : 4) > TEXT_MAX - 1) break;
+    if (k + (plain ? 1 : 4) > TEXT_MAX - 4) { /* cut: marked */
+      memcpy(dst + k, "...", 4);
+      return;
+    }
     if (plain)
       dst[k++] = (char)ch;
     else
@@ -187,8 +190,7 @@ static void data_field(parse_state *st, const char *s, size_t len) {
     return;
   }
   if (ds != HEV__DECIMAL_OK) {
-    fail_field(st, i, HEV_ERR_PARSE, "not a %snumber: '%s'%s", ds == HEV__DECIMAL_SYNTAX ? "decimal " : "", text,
-               len >= TEXT_MAX ? "..." : "");
+    fail_field(st, i, HEV_ERR_PARSE, "not a %snumber: '%s'", ds == HEV__DECIMAL_SYNTAX ? "decimal " : "", text);
     return;
   }
   int q = st->field_q[i];
@@ -296,7 +298,9 @@ static void feed(parse_state *st, struct csv_parser *p, const char *buf, size_t 
     size_t len = 0;
     while (len < n && buf[len] != '\n' && buf[len] != '\r') len++;
     int eol = len < n;
-    if (!st->in_row && len > 0) { /* a row's first bytes: where an unterminated quote is reported */
+    int blank = 1; /* libcsv skips a line of blanks without a row */
+    for (size_t j = 0; blank && j < len; j++) blank = buf[j] == ' ' || buf[j] == '\t';
+    if (!st->in_row && !blank) { /* a row's first bytes: where an unterminated quote is reported */
       st->in_row = 1;
       st->open_line = st->line;
     }

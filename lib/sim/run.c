@@ -194,10 +194,12 @@ int hev__run_charge_sustain(struct hev_vehicle *v, const struct hev_cycle *cycle
   double lo = a, hi = a, g_lo = ga, g_hi = ga;
   if (fabs(ga) > tol) {
     b = ga > 0.0 ? fmax(e->s_min, a / CS_FIRST_STEP) : fmin(e->s_max, a * CS_FIRST_STEP);
-    if ((st = cs_balance(&c, b, &gb))) return st;
-    /* log(s_max / s_min) / log(1.2) steps at most (the key ranges allow
-     * 1e6: 76); 64 and then the rest is reported as it stands */
-    for (int k = 0; k < 64 && (ga < 0.0) == (gb < 0.0) && fabs(gb) > tol; k++) {
+    /* at the bound already: nothing further that way to run */
+    if (b == a) gb = ga;
+    else if ((st = cs_balance(&c, b, &gb))) return st;
+    /* log(s_max / s_min) / log(1.2) steps at most: the key ranges allow
+     * s_max / s_min up to 1e6, 76 steps */
+    for (int k = 0; k < 128 && b != a && (ga < 0.0) == (gb < 0.0) && fabs(gb) > tol; k++) {
       if (b <= e->s_min || b >= e->s_max) break;
       int down = gb > 0.0; /* it still charges: lower s */
       double x = gb != ga ? b - gb * (b - a) / (gb - ga) : NAN; /* the secant's root */

@@ -259,14 +259,15 @@ static void speed_note(const hev__powertrain *pt, const hev__demand *d, char *bu
   const double rpm = 1.0 / RPM;
   double w_wheel = d->speed_mps / pt->wheel_radius_m, w_fd = w_wheel * pt->fd.ratio;
   size_t k = 0;
+  /* the gearbox input: the ICE's in a parallel mode, P2's always */
   int geared = hev__layout_has_mode(&pt->layout, HEV__PM_PARALLEL) && pt->gb.n_gears > 0;
-  double w_in = geared ? w_fd * pt->gb.ratio[pt->gb.n_gears - 1] : 0.0;
+  double w_in = pt->gb.n_gears > 0 ? w_fd * pt->gb.ratio[pt->gb.n_gears - 1] : 0.0;
   if (geared && w_in > pt->ice.max_speed_radps && k < size)
     k += (size_t)snprintf(buf + k, size - k, "; the gearbox input turns at %.0f rpm even in its highest gear, above "
                           "ice.max_speed_rpm (%.0f)", w_in * rpm, pt->ice.max_speed_radps * rpm);
   for (int32_t p = 0; p < HEV_EM_COUNT; p++) {
     if (!pt->has_em[p]) continue;
-    double w = p == HEV_EM_P2 && geared                    ? w_in
+    double w = p == HEV_EM_P2                              ? w_in
                : p == HEV_EM_P3F || p == HEV_EM_P3R       ? w_fd
                : p == HEV_EM_P4F || p == HEV_EM_P4R       ? w_wheel
                                                           : -1.0; /* not geared to the wheels */
@@ -413,7 +414,7 @@ static int hybrid_step(struct hev_vehicle *v, const hev__demand *d, double dt, d
     }
   }
   if (!found) { /* the battery's window named: the candidates' levels may step over a narrow one */
-    char note[512];
+    char note[HEV__ERR_LEN];
     speed_note(pt, d, note, sizeof note);
     return hev__fail(&v->err, HEV_ERR_SIMULATION,
                      "step %d: no operating point at %.4g km/h, %.4g kW at the wheels, SoC %.4f (battery, machine and "

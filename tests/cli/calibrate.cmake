@@ -44,7 +44,7 @@ hev_samples_refused(ice no_fuel.csv "speed_rpm,torque_Nm\n1000,50\n"
 hev_samples_refused(ice bad_number.csv "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\n1200,abc,1.3\n"
                     "bad_number.csv:3:2 (torque_Nm): not a number: 'abc'")
 hev_samples_refused(ice tiny.csv "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\n1200,1e-400,1.3\n"
-                    "tiny.csv:3:2 (torque_Nm): 1e-400 is below the smallest nonzero number read (2.2e-308)")
+                    "tiny.csv:3:2 (torque_Nm): 1e-400 is below the smallest nonzero number read (2.2250738585072014e-308)")
 hev_samples_refused(ice hex.csv "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,1.2\n0x10,60,1.3\n"
                     "hex.csv:3:1 (speed_rpm): not a decimal number: '0x10'")
 hev_samples_refused(ice nofuel.csv "speed_rpm,torque_Nm,fuel_g_per_s\n1000,50,0\n1200,60,1.3\n"

@@ -502,7 +502,7 @@ static const csv_case csv_cases[] = {
     {"err_inf.csv", HEV_ERR_PARSE, {"err_inf.csv:5:2 (speed_kmh)", "finite", "got inf"}},
     {"err_hex.csv", HEV_ERR_PARSE, {"err_hex.csv:3:1 (time_s)", "not a decimal number", "'0x1A'"}},
     {"err_underflow.csv", HEV_ERR_PARSE,
-     {"err_underflow.csv:3:2 (speed_kmh)", "1e-400 is below the smallest nonzero number read (2.2e-308)",
+     {"err_underflow.csv:3:2 (speed_kmh)", "1e-400 is below the smallest nonzero number read (2.2250738585072014e-308)",
       "write 0 for zero"}},
     {"err_not_decimal.csv", HEV_ERR_PARSE, {"err_not_decimal.csv:3:2 (speed_kmh)", "not a decimal number", "'1.5.5'"}},
     {"err_not_number.csv", HEV_ERR_PARSE,
@@ -554,6 +554,8 @@ static const csv_case csv_cases[] = {
     /* libcsv's strict mode: the line, the field and what to do */
     {"err_stray_quote.csv", HEV_ERR_PARSE,
      {"err_stray_quote.csv:3:2: malformed CSV", "a quote inside an unquoted field", "double the quotes"}},
+    /* a line of blanks (which libcsv skips) does not begin the row */
+    {"err_quote_after_blanks.csv", HEV_ERR_PARSE, {"err_quote_after_blanks.csv:4:", "unterminated", NULL}},
     /* lines end at CR too, as the rows do */
     {"err_cr_lines.csv", HEV_ERR_PARSE, {"err_cr_lines.csv:3:2 (speed_kmh)", "not a number", "'fast'"}},
 };

@@ -73,6 +73,9 @@ static void range_of_a_double(void **state) {
   status_is("1e-310", HEV__DECIMAL_UNDERFLOW);
   status_is("-2.2e-308", HEV__DECIMAL_UNDERFLOW); /* just below DBL_MIN = 2.2250738585072014e-308 */
   status_is("0.0000001e-302", HEV__DECIMAL_UNDERFLOW);
+  /* a text a hair below DBL_MIN that rounds to it is DBL_MIN (strtod's
+   * ERANGE comes before the rounding) */
+  value_is("2.2250738585072012e-308", DBL_MIN);
 }
 
 static void length_limit(void **state) {

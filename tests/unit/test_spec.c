@@ -151,6 +151,9 @@ static void rules_between_keys(void **state) {
            user_map);
   assert_int_equal(hev_spec_from_json(ctx, doc, &s), HEV_OK);
   hev_spec_destroy(s);
+  /* null on a group is refused, naming the way */
+  assert_int_equal(hev_spec_from_json(ctx, "{\"battery\": null}", &s), HEV_ERR_TYPE);
+  CONTAINS(hev_last_error(ctx), "battery: a group of keys; null takes back one key at a time");
   /* null on a key nobody gave is no error: the default stays */
   assert_int_equal(hev_spec_from_json(ctx, "{\"mass_kg\": null}", &s), HEV_OK);
   assert_double_near(get(s, "mass_kg"), 1500.0, 0.0);
@@ -236,7 +239,7 @@ static void setters(void **state) {
   /* a nonzero value below DBL_MIN would read as 0: refused, not rounded */
   assert_int_equal(hev_spec_set_text(s, "rotating_mass_fraction", "1e-400"), HEV_ERR_RANGE);
   assert_string_equal(hev_spec_error(s), "rotating_mass_fraction: '1e-400' is below the smallest nonzero number "
-                                         "read (2.2e-308); write 0 for zero");
+                                         "read (2.2250738585072014e-308); write 0 for zero");
   assert_int_equal(hev_spec_set_text(s, "rotating_mass_fraction", "0e-400"), HEV_OK); /* zero is zero */
   assert_double_near(get(s, "rotating_mass_fraction"), 0.0, 0.0);
   char longest[300];
