@@ -4,8 +4,8 @@
 #include <ctype.h>
 #include <errno.h>
 #include <float.h>
-#include <locale.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -31,27 +31,30 @@ hev__decimal_status hev__decimal(const char *text, double *out) {
     nonzero |= *p != '0';
   }
   if (!digits) return p > text + (*text == '+' || *text == '-') ? HEV__DECIMAL_SYNTAX : HEV__DECIMAL_NOT_NUMBER;
+  const char *digits_end = p;
+  long exp10 = 0; /* saturated: beyond 1e6 the value is 0 or infinite anyway */
   if (*p == 'e' || *p == 'E') {
     p++;
+    int neg = *p == '-';
     if (*p == '+' || *p == '-') p++;
     if (!isdigit((unsigned char)*p)) return HEV__DECIMAL_SYNTAX;
-    while (isdigit((unsigned char)*p)) p++;
+    for (; isdigit((unsigned char)*p); p++)
+      if (exp10 < 1000000) exp10 = 10 * exp10 + (*p - '0');
+    if (neg) exp10 = -exp10;
   }
   if (*p != '\0') return HEV__DECIMAL_SYNTAX;
   /* strtod reads the decimal point of LC_NUMERIC, which the host program
-   * may have set; the text always uses '.': put the locale's in its place
-   * (in a copy: the text is the caller's) */
-  const char *dp = localeconv()->decimal_point;
-  char copy[HEV__DECIMAL_MAX_LEN + 16];
-  const char *num = text;
-  size_t dl = dp ? strlen(dp) : 0;
-  if (point && dl > 0 && dl < 16 && strcmp(dp, ".") != 0) {
-    size_t at = (size_t)(point - text);
-    memcpy(copy, text, at);
-    memcpy(copy + at, dp, dl);
-    memcpy(copy + at + dl, point + 1, n - at); /* the rest and its NUL */
-    num = copy;
-  }
+   * may have set, and localeconv() that names it need not be thread-safe:
+   * the number is handed over without a point instead, its digits as an
+   * integer and the exponent less the fraction's digits (the same decimal
+   * value, so strtod rounds it to the same double) */
+  char num[HEV__DECIMAL_MAX_LEN + 16];
+  size_t k = 0;
+  if (*text == '-') num[k++] = '-';
+  for (const char *q = text + (*text == '+' || *text == '-'); q < digits_end; q++)
+    if (*q != '.') num[k++] = *q;
+  long frac = point ? (long)(digits_end - point - 1) : 0;
+  snprintf(num + k, sizeof num - k, "e%ld", exp10 - frac);
   int saved = errno;
   double x = strtod(num, NULL);
   errno = saved; /* strtod's ERANGE says nothing the value does not: glibc sets it before rounding up to DBL_MIN */

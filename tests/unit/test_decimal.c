@@ -4,10 +4,12 @@
  * tests: HEVSIM_TEST_LOCPATH, tests/CMakeLists.txt). */
 #define _POSIX_C_SOURCE 200809L
 #include <float.h>
+#include <math.h>
 #include <locale.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -54,6 +56,40 @@ static void decimal_notation(void **state) {
   status_is("1e5e3", HEV__DECIMAL_SYNTAX);
   status_is("5 ", HEV__DECIMAL_SYNTAX);
   status_is("1,5", HEV__DECIMAL_SYNTAX); /* the text's point is '.', whatever the locale */
+}
+
+/* The text is handed to strtod without its point (digits as an integer,
+ * the exponent less the fraction's digits): the same decimal value, so the
+ * same double as strtod of the text itself in the C locale, for a spread
+ * of mantissas, points and exponents. */
+static void same_bits_as_strtod(void **state) {
+  (void)state;
+  unsigned long long x = 88172645463325252ULL; /* xorshift64: a fixed spread */
+  char text[64];
+  for (int i = 0; i < 20000; i++) {
+    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+    int digits = 1 + (int)(x % 19), at = (int)((x >> 8) % (unsigned)(digits + 1)), e = (int)((x >> 16) % 601) - 300;
+    char m[32];
+    snprintf(m, sizeof m, "%019llu", x % 10000000000000000000ULL);
+    int k = 0;
+    if ((x >> 40) & 1) text[k++] = '-';
+    for (int d = 0; d < digits; d++) {
+      if (d == at) text[k++] = '.';
+      text[k++] = m[d];
+    }
+    if (at == digits) text[k++] = '.';
+    snprintf(text + k, sizeof text - (size_t)k, "e%d", e);
+    double want = strtod(text, NULL), got = 0.0;
+    hev__decimal_status st = hev__decimal(text, &got);
+    if (!isfinite(want)) { /* beyond DBL_MAX */
+      if (st != HEV__DECIMAL_NOT_FINITE) fail_msg("'%s': status %d, strtod %g", text, (int)st, want);
+      continue;
+    }
+    if (fabs(want) < DBL_MIN && want != 0.0) continue; /* subnormal: refused, as range_of_a_double checks */
+    if (want == 0.0 && strspn(text, "-0.") < strcspn(text, "e")) continue; /* nonzero digits read as 0 */
+    if (st != HEV__DECIMAL_OK || memcmp(&got, &want, sizeof got) != 0)
+      fail_msg("'%s': status %d, %.17g, strtod %.17g", text, (int)st, got, want);
+  }
 }
 
 static void range_of_a_double(void **state) {
@@ -124,6 +160,7 @@ static void comma_locale(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(decimal_notation),
+      cmocka_unit_test(same_bits_as_strtod),
       cmocka_unit_test(range_of_a_double),
       cmocka_unit_test(length_limit),
       cmocka_unit_test(comma_locale),
