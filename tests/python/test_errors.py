@@ -438,3 +438,13 @@ def test_integer_options_refuse_a_float_by_its_type():
     except ImportError:
         return
     assert hevsim.run("conventional", "nedc", repeat=numpy.int64(2), trace=False).summary["repeats"] == 2
+
+
+def test_unknown_trace_column_and_figure_are_unknown_key():
+    r = hevsim.run("conventional", "us06")
+    with pytest.raises(hevsim.UnknownKey, match=r"^no_such: no such trace column \(see Trace\.columns\)$") as e:
+        r.trace["no_such"]
+    assert isinstance(e.value, KeyError)  # code catching KeyError keeps working
+    with pytest.raises(hevsim.UnknownKey, match=r"^co2_g_per_kmm: no such figure in the summary"):
+        r["co2_g_per_kmm"]
+    assert r["co2_g_per_km"] == r.summary["co2_g_per_km"]

@@ -6,7 +6,7 @@ from . import _fields, _lib
 from ._handle import Owned
 from .cycle import Cycle
 from ._numbers import Range, number, option
-from .errors import InvalidArgument, c_text, check
+from .errors import InvalidArgument, UnknownKey, c_text, check
 from .spec import Spec
 
 try:
@@ -170,7 +170,7 @@ class Trace:
         try:
             return self._columns[name]
         except KeyError:
-            raise KeyError(f"{name}: no such trace column (see Trace.columns)") from None
+            raise UnknownKey(f"{name}: no such trace column (see Trace.columns)") from None
 
     def __contains__(self, name):
         return name in self._columns
@@ -216,7 +216,10 @@ class Result:
         self.version = version_string()
 
     def __getitem__(self, name):
-        return self.summary[name]
+        try:
+            return self.summary[name]
+        except KeyError:
+            raise UnknownKey(f"{name}: no such figure in the summary (see Result.summary)") from None
 
     def to_dict(self):
         """The object `hevsim run --json` (or `--procedure X --json`) prints, as a dict."""
