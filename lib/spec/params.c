@@ -324,6 +324,14 @@ int hev__spec_validate_components(const struct hev_spec *s, hev__err *err) {
     hev__em_params ep;
     hev__spec_em_params(s, pos, &ep);
     if ((st = hev__em_check(&ep, err))) return st;
+    /* a machine on the crank turns with the ICE: at idle at least */
+    double idle = hev__spec_num(s, HEV__K_ICE_IDLE_SPEED);
+    if ((pos == HEV_EM_P0 || pos == HEV_EM_P1) && ep.max_speed_rpm / ep.reduction < idle)
+      return hev__fail(err, HEV_ERR_INCONSISTENT,
+                       "%s.max_speed_rpm: %.10g rpm over %s.reduction (%.10g) is %.6g rpm on the ICE's crank, below "
+                       "ice.idle_speed_rpm (%.10g): the machine could not turn with the idling ICE",
+                       hev__em_key_prefix[pos], ep.max_speed_rpm, hev__em_key_prefix[pos], ep.reduction,
+                       ep.max_speed_rpm / ep.reduction, idle);
   }
   int hybrid = hev__spec_choice(s, HEV__K_ARCHITECTURE) != HEV__ARCH_CONVENTIONAL;
   if ((st = thermal_valid(s, err))) return st;

@@ -68,6 +68,11 @@ static void derived_defaults(void **state) {
 
 static void bad_machine_data(void **state) {
   (void)state;
+  /* a machine on the crank that cannot turn with the idling ICE: 1500 rpm
+   * over a belt of 2.7 is 555.556 rpm, below the default idle of 800 rpm */
+  expect(", \"em.p0\": {\"rated_power_kW\": 10, \"max_speed_rpm\": 1500, \"reduction\": 2.7}", HEV_ERR_INCONSISTENT,
+         "em.p0.max_speed_rpm: 1500 rpm over em.p0.reduction (2.7) is 555.556 rpm on the ICE's crank, below "
+         "ice.idle_speed_rpm (800)");
   /* map axes not increasing */
   expect(", \"em.p2.map\": {\"speed_rpm\": [0, 3000, 2000], \"torque_Nm\": [0, 100],"
          " \"efficiency\": [0.8, 0.9, 0.85, 0.9, 0.8, 0.9]}",
