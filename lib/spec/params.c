@@ -237,7 +237,18 @@ static int thermal_valid(const struct hev_spec *s, hev__err *err) {
 static int derived_in_range(const struct hev_spec *s, int32_t id, hev__err *err) {
   if (s->slot[id].set || hev__keys[id].default_value != HEV__DERIVED) return HEV_OK;
   int st = hev__key_check_number(&hev__keys[id], hev__spec_num(s, id), err);
-  if (st) hev__err_prefix(err, "derived default");
+  if (!st) return HEV_OK;
+  /* the user gave what it is derived from: the description's "Default: ..." says what that is */
+  const char *how = strstr(hev__keys[id].text, "Default: ");
+  if (how) {
+    char text[2 * HEV__ERR_LEN]; /* cut to the error's length below: the front says the most */
+    size_t n = strcspn(how + 9, ".(");
+    snprintf(text, sizeof text, "%s (its default: %.*s; give the key, or change what it comes from)", err->text,
+             (int)n, how + 9);
+    memcpy(err->text, text, HEV__ERR_LEN - 1);
+    err->text[HEV__ERR_LEN - 1] = '\0';
+  }
+  hev__err_prefix(err, "derived default");
   return st;
 }
 

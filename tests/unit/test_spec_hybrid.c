@@ -160,6 +160,10 @@ static void reviewed_rules(void **state) {
          HEV_ERR_INCONSISTENT, "em.p2.peak_efficiency: given, but a user map (em.p2.map.efficiency) sets the efficiency");
   /* a derived default obeys the key's range: 40 kW over 100 / 4 rpm is 15 279 N m > 10 000 */
   expect(", \"em.p2.max_speed_rpm\": 100", HEV_ERR_RANGE, "derived default: em.p2.max_torque_Nm: must be <= 10000");
+  /* and says what it is derived from, from the key's description */
+  expect(", \"battery.cell_capacity_Ah\": 2000", HEV_ERR_RANGE,
+         "derived default: battery.cell_current_max_discharge_A: must be <= 10000, got 24000 (its default: the "
+         "chemistry's C-rate times the cell capacity; give the key, or change what it comes from)");
   /* a cell capacity too small to be a cell */
   expect(", \"battery.cell_capacity_Ah\": 1e-308", HEV_ERR_RANGE, "battery.cell_capacity_Ah: must be >= 0.001");
   /* the default peak efficiency of a 40 kW machine by the public rule, by hand:
