@@ -525,8 +525,23 @@ static void run_row(const engine *e, worker *w, const hev__fleet_row *row, row_o
                hev__fleet_reader_column(r, c), text, w->err.text);
     }
   }
-  if (!st && (st = worker_rebuild(w)))
-    snprintf(msg, sizeof msg, "row %lld (id '%s'): %s", (long long)row->number, id, w->err.text);
+  if (!st && (st = worker_rebuild(w))) {
+    /* a rule between keys: the column of the key the message begins with,
+     * if the row gives it (else the base gave it) */
+    size_t kl = strcspn(w->err.text, ": ");
+    int32_t col = -1;
+    for (int32_t c = 0; c < e->n_in && col < 0; c++) {
+      const char *name = hev__fleet_reader_column(r, c);
+      if (e->key_of[c] >= 0 && strlen(name) == kl && strncmp(name, w->err.text, kl) == 0 &&
+          hev__fleet_reader_field(r, row, c)[0])
+        col = c;
+    }
+    if (col >= 0)
+      snprintf(msg, sizeof msg, "row %lld (id '%s'), column '%s' = '%s': %s", (long long)row->number, id,
+               hev__fleet_reader_column(r, col), hev__fleet_reader_field(r, row, col), w->err.text);
+    else
+      snprintf(msg, sizeof msg, "row %lld (id '%s'): %s", (long long)row->number, id, w->err.text);
+  }
   for (int32_t k = 0; k < e->n_tasks; k++) {
     const fleet_task *t = &e->tasks[k];
     if (st) {

@@ -118,7 +118,7 @@ static int teardown(void **state) {
                                       "mal2.csv", "mal4.csv", "malstop.csv", "malp.csv", "victim.csv",
                                       "victim.link", "v.csv.partial", "v.csv.part-1-of-2", "cr.csv", "cr_out.csv",
                                       "nomem.csv", "nomem.csv.partial", "nomem.csv.partial.journal",
-                                      "nomem_fleet.csv", "proc_fleet.csv", "proc.csv"};
+                                      "nomem_fleet.csv", "proc_fleet.csv", "proc.csv", "rule_fleet.csv", "rule.csv"};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) remove(path(names[i]));
   return rmdir(dir) == 0 ? 0 : -1;
 }
@@ -733,6 +733,29 @@ static void a_failed_procedure_is_named_once(void **state) {
   free(text);
 }
 
+/* A rule between keys broken by a row names the row's column and value
+ * when the message's key is one of the row's columns. */
+static void a_rule_between_keys_names_its_column(void **state) {
+  (void)state;
+  write_file("rule_fleet.csv", "id,base,battery.soc_min\nlow,parallel-full-suv,0.95\n");
+  static const char *cycles[] = {"us06"};
+  hev_fleet_options o = HEV_FLEET_OPTIONS_INIT;
+  o.jobs = 1;
+  o.cycles = cycles;
+  o.n_cycles = 1;
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  hev_fleet_report rep = {0};
+  rep.struct_size = sizeof rep;
+  assert_int_equal(hev_fleet_run(ctx, path("rule_fleet.csv"), path("rule.csv"), &o, &rep), HEV_OK);
+  hev_context_destroy(ctx);
+  char *text = read_file(path("rule.csv"), NULL);
+  assert_non_null(text);
+  CONTAINS(text, "row 1 (id 'low'), column 'battery.soc_min' = '0.95': battery.soc_min: must be below "
+                 "battery.soc_max (0.7), got 0.95");
+  free(text);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(same_output_for_any_threads_and_chunks),
@@ -749,6 +772,7 @@ int main(void) {
       cmocka_unit_test(line_numbers_with_cr_and_crlf),
       cmocka_unit_test(output_over_the_fleet_file_is_refused),
       cmocka_unit_test(a_failed_procedure_is_named_once),
+      cmocka_unit_test(a_rule_between_keys_names_its_column),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
