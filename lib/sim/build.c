@@ -145,9 +145,9 @@ int hev__vehicle_build_from(struct hev_vehicle *v, const struct hev_spec *s, hev
   if (pt->aux_power_W > p_idle_max) {
     hev__ice_free(&pt->ice, &v->alloc);
     return hev__fail(err, HEV_ERR_INCONSISTENT,
-                     "lv.load_W: %.10g W through the alternator (efficiency %.3g) needs more than the ICE gives at "
-                     "idle (%.10g W)",
-                     hev__spec_num(s, HEV__K_LV_LOAD), hev__spec_num(s, HEV__K_ALT_EFF), p_idle_max);
+                     "lv.load_W: %.10g W through the alternator (efficiency %.3g) needs %.6g W at the crank, more "
+                     "than the ICE gives at idle (%.6g W)",
+                     hev__spec_num(s, HEV__K_LV_LOAD), hev__spec_num(s, HEV__K_ALT_EFF), pt->aux_power_W, p_idle_max);
   }
   return HEV_OK;
 }

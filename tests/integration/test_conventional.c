@@ -324,7 +324,9 @@ static void create_errors(void **state) {
   assert_int_equal(hev_spec_set(s, "ice.rated_power_kW", 1.0), HEV_OK);
   assert_int_equal(hev_spec_set(s, "lv.load_W", 5000.0), HEV_OK);
   assert_int_equal(hev_vehicle_create(ctx, s, &v), HEV_ERR_INCONSISTENT);
-  CONTAINS(hev_last_error(ctx), "lv.load_W");
+  /* 5000 W / 0.67 = 7462.69 W at the crank */
+  CONTAINS(hev_last_error(ctx), "lv.load_W: 5000 W through the alternator (efficiency 0.67) needs 7462.69 W at the "
+                                "crank, more than the ICE gives at idle");
   hev_spec_destroy(s);
   /* a user map whose fuel falls as torque rises */
   assert_int_equal(hev_spec_from_json(ctx,
