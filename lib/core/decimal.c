@@ -18,7 +18,7 @@ static int is_word(const char *p, const char *word) {
 hev__decimal_status hev__decimal(const char *text, double *out) {
   size_t n = strlen(text);
   if (n > HEV__DECIMAL_MAX_LEN) return HEV__DECIMAL_TOO_LONG;
-  const char *p = text + (*text == '+' || *text == '-');
+  const char *start = text + (*text == '+' || *text == '-'), *p = start; /* past the sign */
   if (is_word(p, "nan") || is_word(p, "inf") || is_word(p, "infinity")) return HEV__DECIMAL_NOT_FINITE;
   int digits = 0, nonzero = 0; /* of the significand */
   const char *point = NULL;
@@ -30,7 +30,7 @@ hev__decimal_status hev__decimal(const char *text, double *out) {
     digits++;
     nonzero |= *p != '0';
   }
-  if (!digits) return p > text + (*text == '+' || *text == '-') ? HEV__DECIMAL_SYNTAX : HEV__DECIMAL_NOT_NUMBER;
+  if (!digits) return p > start ? HEV__DECIMAL_SYNTAX : HEV__DECIMAL_NOT_NUMBER;
   const char *digits_end = p;
   long exp10 = 0; /* saturated: beyond 1e6 the value is 0 or infinite anyway */
   if (*p == 'e' || *p == 'E') {
@@ -51,7 +51,7 @@ hev__decimal_status hev__decimal(const char *text, double *out) {
   char num[HEV__DECIMAL_MAX_LEN + 16];
   size_t k = 0;
   if (*text == '-') num[k++] = '-';
-  for (const char *q = text + (*text == '+' || *text == '-'); q < digits_end; q++)
+  for (const char *q = start; q < digits_end; q++)
     if (*q != '.') num[k++] = *q;
   long frac = point ? (long)(digits_end - point - 1) : 0;
   snprintf(num + k, sizeof num - k, "e%ld", exp10 - frac);

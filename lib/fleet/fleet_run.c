@@ -470,13 +470,22 @@ static void row_ok(const engine *e, row_out *out, const hev__fleet_row *row, con
 }
 
 /* Simulate one row over every run into out (called on the row's thread). */
+/* "row N (id 'x')", or "row N" when the id was not read. */
+static const char *row_label(char *buf, size_t size, const hev__fleet_row *row, const char *id) {
+  if (id[0])
+    snprintf(buf, size, "row %lld (id '%s')", (long long)row->number, id);
+  else
+    snprintf(buf, size, "row %lld", (long long)row->number);
+  return buf;
+}
+
 static void run_row(const engine *e, worker *w, const hev__fleet_row *row, row_out *out) {
   const hev__fleet_reader *r = e->reader;
   int whole = row->status == HEV_OK && row->n_fields == e->n_in;
   const char *id = row->n_fields > e->id_col ? hev__fleet_reader_field(r, row, e->id_col) : "";
   const char *base =
       whole || (row->status && row->n_fields > e->base_col) ? hev__fleet_reader_field(r, row, e->base_col) : "";
-  char msg[HEV__ERR_LEN + 512];
+  char msg[HEV__ERR_LEN + 512], label[HEV__ERR_LEN / 2];
   int st = HEV_OK;
   out->text.len = 0;
   out->failed = 0;
@@ -488,20 +497,12 @@ static void run_row(const engine *e, worker *w, const hev__fleet_row *row, row_o
     else
       snprintf(where, sizeof where, "line %ld", row->line);
     st = row->status;
-    if (id[0])
-      snprintf(msg, sizeof msg, "row %lld (id '%s'), %s: malformed CSV: %s", (long long)row->number, id, where,
-               hev__fleet_reader_malformed(r, row));
-    else
-      snprintf(msg, sizeof msg, "row %lld, %s: malformed CSV: %s", (long long)row->number, where,
-               hev__fleet_reader_malformed(r, row));
+    snprintf(msg, sizeof msg, "%s, %s: malformed CSV: %s", row_label(label, sizeof label, row, id), where,
+             hev__fleet_reader_malformed(r, row));
   } else if (!whole) {
     st = HEV_ERR_PARSE;
-    if (id[0])
-      snprintf(msg, sizeof msg, "row %lld (id '%s'): %d field%s, the header has %d", (long long)row->number, id,
-               (int)row->n_fields, row->n_fields == 1 ? "" : "s", (int)e->n_in);
-    else
-      snprintf(msg, sizeof msg, "row %lld: %d field%s, the header has %d", (long long)row->number,
-               (int)row->n_fields, row->n_fields == 1 ? "" : "s", (int)e->n_in);
+    snprintf(msg, sizeof msg, "%s: %d field%s, the header has %d", row_label(label, sizeof label, row, id),
+             (int)row->n_fields, row->n_fields == 1 ? "" : "s", (int)e->n_in);
   } else if (!id[0]) {
     st = HEV_ERR_PARSE;
     snprintf(msg, sizeof msg, "row %lld: column 'id' is empty", (long long)row->number);

@@ -290,12 +290,12 @@ static hev__demand share_of(const hev__demand *d, double f) {
 }
 
 /* The largest share f of demand d (to 1/4096) for which a candidate is
- * feasible, into v->hop and *share; found: whether f = 0 (nothing of the
+ * feasible, its choice into v->hop; found: whether f = 0 (nothing of the
  * demand) already has one. Without it, the largest of 1/2, 1/4, ...
  * 1/4096 that has one (feasibility is not monotone in the share); then
  * bisection between it and twice it. Returns 0 if no share has one. */
 static int largest_share(struct hev_vehicle *v, const hev__demand *d, const hev__sup_decision *sd,
-                         const hev__ice_decision *id, double soc, double dt, double s, int found, double *share,
+                         const hev__ice_decision *id, double soc, double dt, double s, int found,
                          int32_t *evaluated, int32_t *n_feasible) {
   double lo = 0.0, hi = 1.0;
   int32_t nf_try = 0;
@@ -315,7 +315,6 @@ static int largest_share(struct hev_vehicle *v, const hev__demand *d, const hev_
       hi = f;
     }
   }
-  *share = lo;
   return found;
 }
 
@@ -366,8 +365,7 @@ static int hybrid_step(struct hev_vehicle *v, const hev__demand *d, double dt, d
     hev__demand none = share_of(d, 0.0);
     found = choose(v, &none, &sd, &id, soc, dt, s, &v->hop, &evaluated, &n_feasible);
     deficit = 1;
-    double share;
-    found = largest_share(v, d, &sd, &id, soc, dt, s, found, &share, &evaluated, &n_feasible);
+    found = largest_share(v, d, &sd, &id, soc, dt, s, found, &evaluated, &n_feasible);
   }
   if (!found && d->power_W < 0.0 && d->speed_mps > 0.0) {
     /* Braking, and no candidate takes the whole of it: the regeneration
@@ -378,8 +376,7 @@ static int hybrid_step(struct hev_vehicle *v, const hev__demand *d, double dt, d
      * braking demand: the powertrain takes the largest share it can (to
      * 1/4096), else none, and the brakes the rest. The vehicle follows the
      * cycle: no deficit. */
-    double share;
-    found = largest_share(v, d, &sd, &id, soc, dt, s, 0, &share, &evaluated, &n_feasible);
+    found = largest_share(v, d, &sd, &id, soc, dt, s, 0, &evaluated, &n_feasible);
     if (!found) {
       hev__demand none = share_of(d, 0.0);
       found = choose(v, &none, &sd, &id, soc, dt, s, &v->hop, &evaluated, &n_feasible);

@@ -165,7 +165,7 @@ static int walk(const loader *L, json_t *obj, const char *prefix) {
     int st;
     if (json_is_null(v) && is_group(key))
       return at_key(L, key, hev__fail(L->err, HEV_ERR_TYPE, "%s: a group of keys; null takes back one key at a time "
-                                      "(such as %s.%s: null)", key, key, "<key>"));
+                                      "(such as %s.<key>: null)", key, key));
     if (json_is_object(v) && (json_object_size(v) == 0 || hev__key_find(key) >= 0) && !is_group(key))
       st = set_value(L, key, v); /* a key given an object, or no key at all: either is refused, naming it */
     else

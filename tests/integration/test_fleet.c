@@ -708,25 +708,33 @@ static void output_over_the_fleet_file_is_refused(void **state) {
   }
 }
 
+/* The output (caller frees) of fleet file `name` holding `text`, run
+ * into `out` with options o on one thread. */
+static char *small_fleet_output(const char *name, const char *text, const char *out, hev_fleet_options o) {
+  write_file(name, text);
+  o.jobs = 1;
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  hev_fleet_report rep = {0};
+  rep.struct_size = sizeof rep;
+  int st = hev_fleet_run(ctx, path(name), path(out), &o, &rep);
+  if (st != HEV_OK) fail_msg("hev_fleet_run: %s", hev_last_error(ctx));
+  hev_context_destroy(ctx);
+  char *result = read_file(path(out), NULL);
+  assert_non_null(result);
+  return result;
+}
+
 /* A failed procedure's message names the procedure once: the row's prefix
  * and the procedure's own ("phev-wltp: ...") are not both written; a row
  * of one field says "1 field". */
 static void a_failed_procedure_is_named_once(void **state) {
   (void)state;
-  write_file("proc_fleet.csv", "id,base\nhev,parallel-full-suv\nlonely\n");
   static const char *procs[] = {"phev-wltp"};
   hev_fleet_options o = HEV_FLEET_OPTIONS_INIT;
-  o.jobs = 1;
   o.procedures = procs;
   o.n_procedures = 1;
-  hev_context *ctx;
-  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
-  hev_fleet_report rep = {0};
-  rep.struct_size = sizeof rep;
-  assert_int_equal(hev_fleet_run(ctx, path("proc_fleet.csv"), path("proc.csv"), &o, &rep), HEV_OK);
-  hev_context_destroy(ctx);
-  char *text = read_file(path("proc.csv"), NULL);
-  assert_non_null(text);
+  char *text = small_fleet_output("proc_fleet.csv", "id,base\nhev,parallel-full-suv\nlonely\n", "proc.csv", o);
   CONTAINS(text, "row 1 (id 'hev'), phev-wltp: the vehicle is not charged off-vehicle");
   assert_null(strstr(text, "phev-wltp: phev-wltp:"));
   CONTAINS(text, "row 2 (id 'lonely'): 1 field, the header has 2"); /* and a row of one field is one field */
@@ -737,20 +745,12 @@ static void a_failed_procedure_is_named_once(void **state) {
  * when the message's key is one of the row's columns. */
 static void a_rule_between_keys_names_its_column(void **state) {
   (void)state;
-  write_file("rule_fleet.csv", "id,base,battery.soc_min\nlow,parallel-full-suv,0.95\n");
   static const char *cycles[] = {"us06"};
   hev_fleet_options o = HEV_FLEET_OPTIONS_INIT;
-  o.jobs = 1;
   o.cycles = cycles;
   o.n_cycles = 1;
-  hev_context *ctx;
-  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
-  hev_fleet_report rep = {0};
-  rep.struct_size = sizeof rep;
-  assert_int_equal(hev_fleet_run(ctx, path("rule_fleet.csv"), path("rule.csv"), &o, &rep), HEV_OK);
-  hev_context_destroy(ctx);
-  char *text = read_file(path("rule.csv"), NULL);
-  assert_non_null(text);
+  char *text =
+      small_fleet_output("rule_fleet.csv", "id,base,battery.soc_min\nlow,parallel-full-suv,0.95\n", "rule.csv", o);
   CONTAINS(text, "row 1 (id 'low'), column 'battery.soc_min' = '0.95': battery.soc_min: must be below "
                  "battery.soc_max (0.7), got 0.95");
   free(text);
