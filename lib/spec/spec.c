@@ -352,11 +352,11 @@ int hev__spec_validate(const struct hev_spec *s, hev__err *err) {
   if ((st = need_below(s, HEV__K_ICE_IDLE_SPEED, HEV__K_ICE_CUTOFF_SPEED, 0, err))) return st;
   /* the gear-selection and launch rules bind only where the ICE drives
    * through the gearbox (a power split's or a series drive's ICE never does) */
-  int geared = hev__spec_ice_geared(s);
-  if (geared && (st = need_below(s, HEV__K_ICE_IDLE_SPEED, HEV__K_GEAR_SHIFT_MIN, 0, err))) return st;
-  if (geared && (st = need_below(s, HEV__K_GEAR_SHIFT_MIN, HEV__K_ICE_MAX_SPEED, 1, err))) return st;
-  if (geared && (st = need_below(s, HEV__K_ICE_IDLE_SPEED, HEV__K_CLUTCH_LAUNCH, 0, err))) return st;
-  if (geared && (st = need_below(s, HEV__K_CLUTCH_LAUNCH, HEV__K_ICE_MAX_SPEED, 0, err))) return st;
+  if (hev__spec_ice_geared(s) && ((st = need_below(s, HEV__K_ICE_IDLE_SPEED, HEV__K_GEAR_SHIFT_MIN, 0, err)) ||
+                                   (st = need_below(s, HEV__K_GEAR_SHIFT_MIN, HEV__K_ICE_MAX_SPEED, 1, err)) ||
+                                   (st = need_below(s, HEV__K_ICE_IDLE_SPEED, HEV__K_CLUTCH_LAUNCH, 0, err)) ||
+                                   (st = need_below(s, HEV__K_CLUTCH_LAUNCH, HEV__K_ICE_MAX_SPEED, 0, err))))
+    return st;
   if ((st = strictly_monotone(s, HEV__K_GEAR_RATIOS, 1, err))) return st;
 
   int map_set = s->slot[HEV__K_ICE_MAP_SPEED].set + s->slot[HEV__K_ICE_MAP_TORQUE].set +
