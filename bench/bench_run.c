@@ -4,13 +4,15 @@
  * shared: quote medians), microseconds per step, candidates per step and
  * the candidate rate, and the memory hev_vehicle_create allocated.
  *
- *   bench_run [PRESET [CYCLE [SECONDS [--cs]]]]    defaults: conventional wltc3b 2
+ *   bench_run [PRESET [CYCLE [SECONDS [--cs] [KEY=VALUE ...]]]]    defaults: conventional wltc3b 2
  *
  * --cs times charge-sustaining runs (the s search included) and prints how
- * many runs the search made.
+ * many runs the search made; KEY=VALUE sets a key of the preset
+ * (gearbox.selection=rule).
  */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime under -std=c11 */
 #include <hevsim/hevsim.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -54,7 +56,7 @@ int main(int argc, char **argv) {
   const char *preset = argc > 1 ? argv[1] : "conventional";
   const char *cycle_name = argc > 2 ? argv[2] : "wltc3b";
   double seconds = argc > 3 ? atof(argv[3]) : 2.0;
-  int cs = argc > 4 && !strcmp(argv[4], "--cs");
+  int cs = 0;
   counter mem = {0, 0};
   hev_allocator al = {sizeof al, count_alloc, count_free, &mem};
   hev_context *ctx;
@@ -65,6 +67,24 @@ int main(int argc, char **argv) {
   if (hev_spec_from_preset(ctx, preset, &spec) || hev_cycle_builtin(ctx, cycle_name, &cycle)) {
     fprintf(stderr, "bench_run: %s\n", hev_last_error(ctx));
     return 1;
+  }
+  /* then --cs, and KEY=VALUE settings of the preset's keys */
+  for (int i = 4; i < argc; i++) {
+    const char *eq = strchr(argv[i], '=');
+    char key[128];
+    if (!strcmp(argv[i], "--cs")) {
+      cs = 1;
+      continue;
+    }
+    if (!eq || eq - argv[i] >= (ptrdiff_t)sizeof key) {
+      fprintf(stderr, "bench_run: argument %d: expected --cs or KEY=VALUE, got %s\n", i, argv[i]);
+      return 1;
+    }
+    snprintf(key, sizeof key, "%.*s", (int)(eq - argv[i]), argv[i]);
+    if (hev_spec_set_text(spec, key, eq + 1)) {
+      fprintf(stderr, "bench_run: %s\n", hev_spec_error(spec));
+      return 1;
+    }
   }
   size_t before = mem.live;
   if (hev_vehicle_create(ctx, spec, &car)) {

@@ -85,7 +85,10 @@ int32_t hev__candidates(const hev__powertrain *pt, const hev__demand *d, hev__op
     neutral_op(pt, d->power_W, &ops[n++]);
     return n;
   }
-  for (int32_t g = 0; g < pt->gb.n_gears; g++) n += gear_op(pt, d, g, &ops[n]);
+  int32_t first, last;
+  double p_gb_in = hev__engine_side_power(hev__engine_side_power(d->power_W, pt->fd.efficiency), pt->gb.efficiency);
+  hev__gear_span(pt, d->speed_mps / pt->wheel_radius_m * pt->fd.ratio, p_gb_in, &first, &last);
+  for (int32_t g = first; g <= last; g++) n += gear_op(pt, d, g, &ops[n]);
   if (d->power_W < 0.0) neutral_op(pt, d->power_W, &ops[n++]);
   return n;
 }

@@ -249,9 +249,13 @@ static void idle_generators(const hev__powertrain *pt, int32_t j_gen[HEV_EM_COUN
 static int32_t traction_parts(const hev__powertrain *pt, hev__hybrid_step *hs, int32_t mode, int32_t first,
                               int count_only) {
   const hev__availability *a = &pt->avail[mode];
-  int32_t gears = a->j_prop[HEV_EM_P2] ? pt->gb.n_gears : 0, k = first;
-  if (count_only) return gears > 0 ? gears : 1;
-  for (int32_t g = gears > 0 ? 1 : 0; g <= gears; g++) {
+  int32_t lo = 0, hi = 0, k = first; /* 1-based gears lo .. hi, 0 = none */
+  if (a->j_prop[HEV_EM_P2]) {
+    hev__gear_span(pt, hs->w_fd, hs->p_gb_in_W[0], &lo, &hi);
+    lo++, hi++;
+  }
+  if (count_only) return hi - lo + 1;
+  for (int32_t g = lo; g <= hi; g++) {
     hev__column tc;
     traction_nodes(pt, hs, a, g, &tc);
     hev__op *op = &hs->traction[k];
@@ -526,8 +530,12 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
     const hev__availability *a = &pt->avail[mode];
     if (mode == HEV__PM_ELECTRIC) {
       if (!moving) continue; /* at rest: the columns above */
-      int32_t gears = a->j_prop[HEV_EM_P2] ? pt->gb.n_gears : 0;
-      for (int32_t g = gears > 0 ? 1 : 0; g <= gears; g++) {
+      int32_t lo = 0, hi = 0; /* 1-based gears of a P2 machine, 0 = none */
+      if (a->j_prop[HEV_EM_P2]) {
+        hev__gear_span(pt, hs->w_fd, hs->p_gb_in_W[0], &lo, &hi);
+        lo++, hi++;
+      }
+      for (int32_t g = lo; g <= hi; g++) {
         hev__column *c = column(cols, &n, HEV__COL_ELECTRIC, mode);
         c->gear = g;
         c->n_levels = d->power_W < 0.0 ? HEV__HYBRID_REGEN_LEVELS : 1;
@@ -536,7 +544,9 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
     }
     if (mode == HEV__PM_PARALLEL) {
       if (!moving) continue;
-      for (int32_t g = 0; g < pt->gb.n_gears; g++) {
+      int32_t lo, hi;
+      hev__gear_span(pt, hs->w_fd, hs->p_gb_in_W[0], &lo, &hi);
+      for (int32_t g = lo; g <= hi; g++) {
         double w_in = hs->w_fd * pt->gb.ratio[g];
         if (w_in > ice->max_speed_radps) continue;
         if (g > 0 && w_in < pt->shift_min_radps) continue;

@@ -33,6 +33,7 @@ typedef struct hev__powertrain {
   double launch_radps;       /* ICE speed while the launch clutch slips */
   double cutoff_radps;       /* lowest ICE speed with fuel cut-off in overrun */
   double torque_reserve;     /* fraction of full-load torque a preferred gear leaves */
+  int32_t gear_rule;         /* gearbox.selection = rule: one gear a step, hev__gear_span */
   /* hybrids (hybrid = 0 for a conventional vehicle) */
   int32_t hybrid;
   hev__layout layout;
@@ -121,6 +122,13 @@ int32_t hev__candidates(const hev__powertrain *pt, const hev__demand *d, hev__op
  * load; above the speed top gear allows, the clutch open (nothing
  * delivered). Always returns 1. */
 int hev__limit_op(const hev__powertrain *pt, const hev__demand *d, hev__op *op);
+
+/* The gears (0-based, *first .. *last) whose candidates a moving step lays
+ * out for gearbox-input power p_gb_in_W at final-drive input speed w_fd:
+ * every gear, or with gear_rule the one the gear-selection rule picks from
+ * the demand alone (docs/model/driveline.md). Admissibility (the ICE's
+ * speed window) is the caller's check, as without the rule. */
+void hev__gear_span(const hev__powertrain *pt, double w_fd, double p_gb_in_W, int32_t *first, int32_t *last);
 
 /* ------------------------------------------------------------ hybrids
  *

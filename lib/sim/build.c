@@ -108,6 +108,7 @@ int hev__vehicle_build_from(struct hev_vehicle *v, const struct hev_spec *s, hev
   pt->launch_radps = hev__spec_num(s, HEV__K_CLUTCH_LAUNCH) * RPM;
   pt->cutoff_radps = hev__spec_num(s, HEV__K_ICE_CUTOFF_SPEED) * RPM;
   pt->torque_reserve = hev__spec_num(s, HEV__K_GEAR_RESERVE);
+  pt->gear_rule = hev__spec_choice(s, HEV__K_GEAR_SELECTION) == 1;
 
   /* the ICE's lumped thermal model: every vehicle's (the cold start) */
   pt->thermal.heat_capacity_J_per_K = 1000.0 * hev__spec_num(s, HEV__K_ICE_HEATCAP);

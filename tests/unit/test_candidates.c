@@ -27,14 +27,18 @@
  * search: a series drive with two generators on its ICE shaft (P0 and P1)
  * and a P2 machine through a three-speed gearbox besides P3r (a traction
  * part per gear), a power split with a machine at the wheels (no floor
- * before the plan). Each variant: up to three KEY=VALUE settings. */
+ * before the plan), and the gear-selection rule's one gear a step. Each
+ * variant: up to three KEY=VALUE settings. */
 static const struct {
   const char *preset, *set[3];
 } presets[] = {{"parallel-full-suv", {NULL}},         {"parallel-mild-hatchback", {NULL}},
                {"parallel-phev-suv", {NULL}},         {"powersplit-full-hatchback", {NULL}},
                {"series-parallel-phev-suv", {NULL}},  {"series-rex-hatchback", {NULL}},
                {"series-rex-hatchback", {"em.p0.rated_power_kW=10", "em.p2.rated_power_kW=60", "gearbox.ratios=[2.5, 1.5, 1.0]"}},
-               {"powersplit-full-hatchback", {"em.p4r.rated_power_kW=30"}}};
+               {"powersplit-full-hatchback", {"em.p4r.rated_power_kW=30"}},
+               {"parallel-full-suv", {"gearbox.selection=rule"}},
+               {"parallel-mild-hatchback", {"gearbox.selection=rule"}},
+               {"series-rex-hatchback", {"em.p2.rated_power_kW=60", "gearbox.ratios=[2.5, 1.5, 1.0]", "gearbox.selection=rule"}}};
 static const double speeds_kmh[] = {0.0, 3.0, 12.0, 35.0, 70.0, 120.0, 165.0};
 static const double powers_kW[] = {-60.0, -8.0, -0.5, 0.0, 2.0, 12.0, 35.0, 80.0, 250.0};
 static const double socs[] = {0.12, 0.5, 0.93};

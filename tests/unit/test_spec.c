@@ -168,6 +168,24 @@ static void rules_between_keys(void **state) {
                    HEV_ERR_INCONSISTENT);
   CONTAINS(hev_last_error(ctx), "clutch.disconnect: given, but the ICE never drives the wheels through a clutch and "
                                 "the gearbox (architecture is series or power_split)");
+  /* the gear-selection rule where no gear carries torque: a power split, a
+   * series drive without a P2 machine (with one, its gears do) */
+  assert_int_equal(hev_spec_from_json(ctx, "{\"base\": \"powersplit-full-hatchback\", \"gearbox\": {\"selection\": \"rule\"}}",
+                                      &s),
+                   HEV_ERR_INCONSISTENT);
+  CONTAINS(hev_last_error(ctx), "gearbox.selection: given, but no gear carries torque (architecture is power_split)");
+  assert_int_equal(hev_spec_from_json(ctx, "{\"base\": \"series-rex-hatchback\", \"gearbox\": {\"selection\": \"rule\"}}",
+                                      &s),
+                   HEV_ERR_INCONSISTENT);
+  CONTAINS(hev_last_error(ctx), "gearbox.selection: given, but no gear carries torque (a series drive without a P2 machine)");
+  assert_int_equal(hev_spec_from_json(ctx,
+                                      "{\"base\": \"series-rex-hatchback\", \"gearbox\": {\"selection\": \"rule\"}, "
+                                      "\"em\": {\"p2\": {\"rated_power_kW\": 60}}}",
+                                      &s),
+                   HEV_OK);
+  hev_spec_destroy(s);
+  assert_int_equal(hev_spec_from_json(ctx, "{\"gearbox\": {\"selection\": \"shift map\"}}", &s), HEV_ERR_RANGE);
+  CONTAINS(hev_last_error(ctx), "gearbox.selection");
   /* and the gear-selection rules do not bind them: an ICE of 1000 rpm rated
    * speed below gearbox.shift_min_speed_rpm (1150) */
   assert_int_equal(hev_spec_from_json(ctx, "{\"base\": \"powersplit-full-hatchback\", \"ice\": {\"rated_speed_rpm\": 1000, "

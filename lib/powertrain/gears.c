@@ -1,0 +1,48 @@
+/* Which gears a moving step's candidates use (docs/model/driveline.md,
+ * "Gear selection"). With gearbox.selection = candidates every gear is a
+ * candidate and the optimiser chooses; with rule the gear is picked from
+ * the demand before the optimiser, as the paper's section 2.4.2 has it for
+ * parallel hybrids ("the optimal gear is identified, and a fixed ICE speed
+ * is found. The only degree of freedom for optimisation is selecting the
+ * ICE load point"), so a step lays out one gear's columns instead of
+ * every gear's.
+ * SPDX-License-Identifier: BSD-3-Clause */
+#include "powertrain/powertrain.h"
+
+/* The rule: among the gears whose ICE speed is admissible (at most
+ * ice.max_speed_rpm; from second gear on at least the shift speed), the
+ * highest in which the ICE alone delivers the demand within the torque
+ * reserve; else the highest in which it does at full load; else the one in
+ * which it delivers the most power (hev__limit_op's). Braking asks for no
+ * torque: the highest admissible gear. No admissible gear (faster than
+ * top gear allows the ICE): top gear, for the machines behind the clutch. */
+static int32_t rule_gear(const hev__powertrain *pt, double w_fd, double p_gb_in_W) {
+  const hev__ice *ice = &pt->ice;
+  double p = p_gb_in_W > 0.0 ? p_gb_in_W : 0.0, most = -INFINITY;
+  int32_t in_reserve = -1, in_full_load = -1, strongest = -1;
+  for (int32_t g = 0; g < pt->gb.n_gears; g++) {
+    double w_in = w_fd * pt->gb.ratio[g];
+    if (w_in > ice->max_speed_radps || (g > 0 && w_in < pt->shift_min_radps)) continue;
+    double w_ice = g == 0 && w_in < pt->launch_radps ? pt->launch_radps : w_in; /* the launch clutch slips */
+    double t_ice = p / w_in + pt->aux_power_W / w_ice, t_max = hev__ice_max_torque(ice, w_ice);
+    if (t_ice <= (1.0 - pt->torque_reserve) * t_max) in_reserve = g;
+    if (t_ice <= t_max) in_full_load = g;
+    double p_clutch = (t_max - pt->aux_power_W / w_ice) * w_in;
+    if (p_clutch > most) {
+      most = p_clutch;
+      strongest = g;
+    }
+  }
+  if (in_reserve >= 0) return in_reserve;
+  if (in_full_load >= 0) return in_full_load;
+  return strongest >= 0 ? strongest : pt->gb.n_gears - 1;
+}
+
+void hev__gear_span(const hev__powertrain *pt, double w_fd, double p_gb_in_W, int32_t *first, int32_t *last) {
+  if (!pt->gear_rule || pt->gb.n_gears < 1) {
+    *first = 0;
+    *last = pt->gb.n_gears - 1;
+    return;
+  }
+  *first = *last = rule_gear(pt, w_fd, p_gb_in_W);
+}
