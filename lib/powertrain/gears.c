@@ -15,25 +15,27 @@
  * reserve; else the highest in which it does at full load; else the one in
  * which it delivers the most power (hev__limit_op's). Braking asks for no
  * torque: the highest admissible gear. No admissible gear (faster than
- * top gear allows the ICE): top gear, for the machines behind the clutch. */
+ * top gear allows the ICE): top gear, for the machines behind the clutch.
+ * At rest (a series drive's traction part there): first gear. */
 static int32_t rule_gear(const hev__powertrain *pt, double w_fd, double p_gb_in_W) {
   const hev__ice *ice = &pt->ice;
   double p = p_gb_in_W > 0.0 ? p_gb_in_W : 0.0, most = -INFINITY;
-  int32_t in_reserve = -1, in_full_load = -1, strongest = -1;
-  for (int32_t g = 0; g < pt->gb.n_gears; g++) {
+  int32_t in_full_load = -1, strongest = -1;
+  /* from the top: the first gear within the reserve is the rule's (mostly
+   * the highest admissible one, one look-up of the full-load curve) */
+  for (int32_t g = pt->gb.n_gears - 1; g >= 0; g--) {
     double w_in = w_fd * pt->gb.ratio[g];
     if (w_in > ice->max_speed_radps || (g > 0 && w_in < pt->shift_min_radps)) continue;
     double w_ice = g == 0 && w_in < pt->launch_radps ? pt->launch_radps : w_in; /* the launch clutch slips */
     double t_ice = p / w_in + pt->aux_power_W / w_ice, t_max = hev__ice_max_torque(ice, w_ice);
-    if (t_ice <= (1.0 - pt->torque_reserve) * t_max) in_reserve = g;
-    if (t_ice <= t_max) in_full_load = g;
+    if (t_ice <= (1.0 - pt->torque_reserve) * t_max) return g;
+    if (t_ice <= t_max && in_full_load < 0) in_full_load = g;
     double p_clutch = (t_max - pt->aux_power_W / w_ice) * w_in;
-    if (p_clutch > most) {
+    if (p_clutch >= most) { /* a tie goes to the lower gear */
       most = p_clutch;
       strongest = g;
     }
   }
-  if (in_reserve >= 0) return in_reserve;
   if (in_full_load >= 0) return in_full_load;
   return strongest >= 0 ? strongest : pt->gb.n_gears - 1;
 }
@@ -44,5 +46,5 @@ void hev__gear_span(const hev__powertrain *pt, double w_fd, double p_gb_in_W, in
     *last = pt->gb.n_gears - 1;
     return;
   }
-  *first = *last = rule_gear(pt, w_fd, p_gb_in_W);
+  *first = *last = w_fd > 0.0 ? rule_gear(pt, w_fd, p_gb_in_W) : 0; /* at rest: first gear */
 }

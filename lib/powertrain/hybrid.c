@@ -250,10 +250,7 @@ static int32_t traction_parts(const hev__powertrain *pt, hev__hybrid_step *hs, i
                               int count_only) {
   const hev__availability *a = &pt->avail[mode];
   int32_t lo = 0, hi = 0, k = first; /* 1-based gears lo .. hi, 0 = none */
-  if (a->j_prop[HEV_EM_P2]) {
-    hev__gear_span(pt, hs->w_fd, hs->p_gb_in_W[0], &lo, &hi);
-    lo++, hi++;
-  }
+  if (a->j_prop[HEV_EM_P2]) lo = hs->gear_lo + 1, hi = hs->gear_hi + 1;
   if (count_only) return hi - lo + 1;
   for (int32_t g = lo; g <= hi; g++) {
     hev__column tc;
@@ -504,6 +501,7 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
   hs->p_fd_in_W = hev__engine_side_power(d->power_W, pt->fd.efficiency);
   for (int32_t g = 0; g < pt->gb.n_gears; g++)
     hs->p_gb_in_W[g] = hev__engine_side_power(hs->p_fd_in_W, pt->gb.efficiency);
+  hev__gear_span(pt, hs->w_fd, hs->p_gb_in_W[0], &hs->gear_lo, &hs->gear_hi);
   hs->n_traction = 0;
   hs->traction_ready = 0;
   hs->n_nodes = 0;
@@ -531,10 +529,7 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
     if (mode == HEV__PM_ELECTRIC) {
       if (!moving) continue; /* at rest: the columns above */
       int32_t lo = 0, hi = 0; /* 1-based gears of a P2 machine, 0 = none */
-      if (a->j_prop[HEV_EM_P2]) {
-        hev__gear_span(pt, hs->w_fd, hs->p_gb_in_W[0], &lo, &hi);
-        lo++, hi++;
-      }
+      if (a->j_prop[HEV_EM_P2]) lo = hs->gear_lo + 1, hi = hs->gear_hi + 1;
       for (int32_t g = lo; g <= hi; g++) {
         hev__column *c = column(cols, &n, HEV__COL_ELECTRIC, mode);
         c->gear = g;
@@ -544,9 +539,7 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
     }
     if (mode == HEV__PM_PARALLEL) {
       if (!moving) continue;
-      int32_t lo, hi;
-      hev__gear_span(pt, hs->w_fd, hs->p_gb_in_W[0], &lo, &hi);
-      for (int32_t g = lo; g <= hi; g++) {
+      for (int32_t g = hs->gear_lo; g <= hs->gear_hi; g++) {
         double w_in = hs->w_fd * pt->gb.ratio[g];
         if (w_in > ice->max_speed_radps) continue;
         if (g > 0 && w_in < pt->shift_min_radps) continue;

@@ -279,6 +279,7 @@ typedef struct hev__hybrid_step {
   double dcdc_hv_W, dcdc_loss_W;       /* eq. A6 for the LV load */
   double p_fd_in_W;                    /* the demand at the final-drive input */
   double p_gb_in_W[HEV__MAX_GEARS];    /* and at the gearbox input, per gear */
+  int32_t gear_lo, gear_hi;            /* the gears (0-based) the step lays out: hev__gear_span */
   int32_t n_cols;                      /* the step's columns (hev__hybrid_columns_at) */
   /* set by the caller: braking in gear laid out as traction is (the ICE's
    * power grid, the brakes taking what the machines cannot absorb), the
