@@ -34,7 +34,7 @@ void hev__ice_manage(const hev__ice_manager_params *p, const hev__sup_decision *
   int limited = p->max_power_rate_W_per_s > 0.0 && isfinite(step) && step > 0.0;
   d->power_max_W = limited ? last + step : INFINITY;
   /* the warm-up demand (docs/model/control.md section 2) */
-  d->power_min_W = d->warming_up && p->warm_up_min_power_W > 0.0 ? fmin(p->warm_up_min_power_W, d->power_max_W)
+  d->power_min_W = d->warming_up && p->warm_up_min_power_W > 0.0 ? hev__fmin(p->warm_up_min_power_W, d->power_max_W)
                                                                  : -INFINITY;
 }
 

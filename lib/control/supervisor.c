@@ -40,7 +40,7 @@ void hev__supervise(const hev__supervisor_params *p, double power_W, double soc,
    * so a power equal to one is still within it; zero is no propulsion. The
    * thresholds need not be ordered (a series vehicle has MAX_EP > MAX_NO_EA):
    * each is tested for what it means. */
-  double p_all = fmax(p->max_ea_W, fmax(p->max_ep_W, p->max_no_ea_W)); /* the most the powertrain gives */
+  double p_all = hev__fmax(p->max_ea_W, hev__fmax(p->max_ep_W, p->max_no_ea_W)); /* the most the powertrain gives */
   int braking = power_W <= 0.0;
   int ep = power_W <= p->max_ep_W;        /* electric propulsion can deliver it */
   int alone = power_W <= p->max_no_ea_W;  /* the ICE can deliver it without electric assist */

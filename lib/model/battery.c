@@ -370,7 +370,7 @@ int hev__battery_build(hev__battery *b, const hev__battery_params *p, const hev_
     b->r0_chg_ohm[i] = r_scale * pl_eval(&r.r_chg, s);
     /* Scaling can take a valid cell resistance out of range (a tiny cell
      * capacity, a tiny factor): the pack's must stay finite and > 0. */
-    double lo = fmin(b->r0_dis_ohm[i], b->r0_chg_ohm[i]), hi = fmax(b->r0_dis_ohm[i], b->r0_chg_ohm[i]);
+    double lo = hev__fmin(b->r0_dis_ohm[i], b->r0_chg_ohm[i]), hi = hev__fmax(b->r0_dis_ohm[i], b->r0_chg_ohm[i]);
     if (!(isfinite(b->ocv_V[i]) && b->ocv_V[i] > 0.0 && isfinite(hi) && lo >= HEV__BATTERY_MIN_R0)) {
       hev__free(a, block);
       memset(b, 0, sizeof *b);
@@ -408,7 +408,7 @@ void hev__battery_free(hev__battery *b, const hev__alloc *a) {
 
 /* Section 4: grid position of soc, clamped to [0, 1] (NaN to 0). */
 static void grid_at(const hev__battery *b, double soc, int32_t *i, double *w) {
-  double s = fmin(fmax(soc, 0.0), 1.0); /* fmax(NaN, 0) = 0 */
+  double s = hev__fmin(hev__fmax(soc, 0.0), 1.0); /* fmax(NaN, 0) = 0 */
   double x = s * b->inv_dsoc;
   int32_t k = (int32_t)x;
   if (k > b->n_soc - 2) k = b->n_soc - 2;
@@ -473,10 +473,10 @@ double hev__battery_max_discharge_power(const hev__battery *b, double soc, doubl
   /* Section 7: every limit as a current limit on the physical branch
    * I <= OCV / (2 R0), where P = I (OCV - R0 I) rises with I. */
   double im = ocv / (2.0 * r0);                          /* discriminant */
-  im = fmin(im, fmax((ocv - b->v_min_V) / r0, 0.0));      /* V >= V_min */
-  im = fmin(im, b->i_max_discharge_A);                   /* I <= I_max */
+  im = hev__fmin(im, hev__fmax((ocv - b->v_min_V) / r0, 0.0));      /* V >= V_min */
+  im = hev__fmin(im, b->i_max_discharge_A);                   /* I <= I_max */
   if (dt_s > 0.0 && isfinite(dt_s))                      /* SoC(t + dt) >= soc_min */
-    im = fmin(im, fmax((soc - b->soc_min) * b->capacity_As / dt_s, 0.0));
+    im = hev__fmin(im, hev__fmax((soc - b->soc_min) * b->capacity_As / dt_s, 0.0));
   double p = im * (ocv - r0 * im);
   if (b->power_held && dt_s > 0.0 && isfinite(dt_s)) {
     /* The power held over the step draws a current that rises as the OCV
@@ -486,13 +486,13 @@ double hev__battery_max_discharge_power(const hev__battery *b, double soc, doubl
     int32_t j = 0;
     double u = 0.0;
     grid_at(b, b->soc_min, &j, &u);
-    double ocv_e = lerp_at(b->ocv_V, j, u), r_e = fmax(r0, lerp_at(b->r0_dis_ohm, j, u) * b->r0_temp_factor);
-    double iw = fmax((soc - b->soc_min) * b->capacity_As / dt_s, 0.0);
+    double ocv_e = lerp_at(b->ocv_V, j, u), r_e = hev__fmax(r0, lerp_at(b->r0_dis_ohm, j, u) * b->r0_temp_factor);
+    double iw = hev__fmax((soc - b->soc_min) * b->capacity_As / dt_s, 0.0);
     /* a window current at or beyond the edge's maximum-power current is
      * not reached on the physical branch there: the window does not bind */
-    if (iw < ocv_e / (2.0 * r_e)) p = fmin(p, iw * (ocv_e - r_e * iw));
+    if (iw < ocv_e / (2.0 * r_e)) p = hev__fmin(p, iw * (ocv_e - r_e * iw));
   }
-  p = fmin(p, b->p_max_discharge_W);
+  p = hev__fmin(p, b->p_max_discharge_W);
   return p > 0.0 ? p : 0.0;
 }
 
@@ -502,12 +502,12 @@ double hev__battery_max_charge_power(const hev__battery *b, double soc, double d
   grid_at(b, soc, &i, &w);
   double ocv = lerp_at(b->ocv_V, i, w), r0 = lerp_at(b->r0_chg_ohm, i, w) * b->r0_temp_factor;
   /* Charging current magnitude J = -I; |P| = J (OCV + R0 J) rises with J. */
-  double jm = fmax((b->v_max_V - ocv) / r0, 0.0);        /* V <= V_max */
-  jm = fmin(jm, b->i_max_charge_A);                      /* |I| <= I_max */
+  double jm = hev__fmax((b->v_max_V - ocv) / r0, 0.0);        /* V <= V_max */
+  jm = hev__fmin(jm, b->i_max_charge_A);                      /* |I| <= I_max */
   if (dt_s > 0.0 && isfinite(dt_s))                      /* SoC(t + dt) <= soc_max */
-    jm = fmin(jm, fmax((b->soc_max - soc) * b->capacity_As / (b->coulombic_efficiency * dt_s), 0.0));
+    jm = hev__fmin(jm, hev__fmax((b->soc_max - soc) * b->capacity_As / (b->coulombic_efficiency * dt_s), 0.0));
   double p = jm * (ocv + r0 * jm);
-  p = fmin(p, b->p_max_charge_W);
+  p = hev__fmin(p, b->p_max_charge_W);
   return p > 0.0 ? p : 0.0;
 }
 
@@ -549,9 +549,9 @@ double hev__battery_energy_between(const hev__battery *b, double soc_a, double s
   double top = (double)(b->n_soc - 1);
   double xa = soc_a * b->inv_dsoc, xb = soc_b * b->inv_dsoc;
   double e = 0.0; /* in V * grid units */
-  if (xa < 0.0) e += (fmin(xb, 0.0) - xa) * b->ocv_V[0];
-  if (xb > top) e += (xb - fmax(xa, top)) * b->ocv_V[b->n_soc - 1];
-  double u = fmax(xa, 0.0), v = fmin(xb, top);
+  if (xa < 0.0) e += (hev__fmin(xb, 0.0) - xa) * b->ocv_V[0];
+  if (xb > top) e += (xb - hev__fmax(xa, top)) * b->ocv_V[b->n_soc - 1];
+  double u = hev__fmax(xa, 0.0), v = hev__fmin(xb, top);
   if (v > u) e += ocv_integral_grid(b, u, v);
   return sign * e * b->dsoc * b->capacity_As;
 }

@@ -104,8 +104,8 @@ static int src_open(src_view *s, const char *base, hev__err *err) {
   for (int32_t k = s->l0; k <= s->l1; k++) {
     if (k > s->l0 && !(sv_lim_rpm(s, k) > sv_lim_rpm(s, k - 1))) return src_fail(err, name, "speeds not increasing");
     if (!(sv_lim_T(s, k) > 0.0)) return src_fail(err, name, "a torque limit is not positive");
-    s->T_max = fmax(s->T_max, sv_lim_T(s, k));
-    p_max = fmax(p_max, sv_lim_rpm(s, k) * RPM * sv_lim_T(s, k));
+    s->T_max = hev__fmax(s->T_max, sv_lim_T(s, k));
+    p_max = hev__fmax(p_max, sv_lim_rpm(s, k) * RPM * sv_lim_T(s, k));
   }
   if (!(p_max > 0.0)) return src_fail(err, name, "no positive power");
   s->w_b = p_max / s->T_max;
@@ -126,7 +126,7 @@ static int src_open(src_view *s, const char *base, hev__err *err) {
   for (int32_t i = s->i0; i <= s->i1; i++) {
     double tfl = sv_tfl_abs(s, sv_rpm(s, i)) * (1.0 + 1e-9);
     for (int32_t j = s->j0; j < nt; j++)
-      if (sv_T(s, j) <= tfl) eta = fmax(eta, sv_E(s, i, j));
+      if (sv_T(s, j) <= tfl) eta = hev__fmax(eta, sv_E(s, i, j));
   }
   if (!(eta > 0.0 && eta < 1.0)) return src_fail(err, name, "own peak efficiency not in (0, 1)");
   s->lambda_min = 1.0 / eta - 1.0;
@@ -141,14 +141,14 @@ typedef struct src_at {
 } src_at;
 
 static void src_prepare(const src_view *s, double n, src_at *r) {
-  r->nc = fmin(n, s->n_max);
-  r->n1 = fmax(r->nc, s->n_lo);
+  r->nc = hev__fmin(n, s->n_max);
+  r->n1 = hev__fmax(r->nc, s->n_lo);
   double rpm = r->n1 * s->w_b / RPM;
   int32_t i = s->i0;
   while (i < s->i1 - 1 && sv_rpm(s, i + 1) <= rpm) i++;
   r->i = i;
   double r0 = sv_rpm(s, i), r1 = sv_rpm(s, i + 1);
-  r->a = fmin(fmax((rpm - r0) / (r1 - r0), 0.0), 1.0);
+  r->a = hev__fmin(hev__fmax((rpm - r0) / (r1 - r0), 0.0), 1.0);
   r->tfl = sv_tfl_abs(s, r->nc * s->w_b / RPM) / s->T_max;
 }
 
@@ -157,12 +157,12 @@ static void src_prepare(const src_view *s, double n, src_at *r) {
  * clamped to the source's full-load curve; below its first measured speed
  * or torque the LOSS is held (lambda scales as n1 t1 / (n t)). t > 0. */
 static double src_ell(const src_view *s, const src_at *r, double t) {
-  double tc = fmin(t, r->tfl), t1 = fmax(tc, s->t_lo);
+  double tc = hev__fmin(t, r->tfl), t1 = hev__fmax(tc, s->t_lo);
   double T = t1 * s->T_max;
   int32_t j = s->j0;
   while (j < s->nt - 2 && sv_T(s, j + 1) <= T) j++;
   double T0 = sv_T(s, j), T1 = sv_T(s, j + 1);
-  double b = fmin(fmax((T - T0) / (T1 - T0), 0.0), 1.0);
+  double b = hev__fmin(hev__fmax((T - T0) / (T1 - T0), 0.0), 1.0);
   double e0 = sv_E(s, r->i, j) + b * (sv_E(s, r->i, j + 1) - sv_E(s, r->i, j));
   double e1 = sv_E(s, r->i + 1, j) + b * (sv_E(s, r->i + 1, j + 1) - sv_E(s, r->i + 1, j));
   double e = e0 + r->a * (e1 - e0);
@@ -279,7 +279,7 @@ static double *cell(hev__em *em, int32_t i, int32_t j) {
 
 /* Full-load torque at rated power, the envelope of the map (section 4). */
 static double envelope(const hev__em *em, double w) {
-  return w > 0.0 ? fmin(em->max_torque_Nm, em->rated_power_W / w) : em->max_torque_Nm;
+  return w > 0.0 ? hev__fmin(em->max_torque_Nm, em->rated_power_W / w) : em->max_torque_Nm;
 }
 static int in_envelope(const hev__em *em, int32_t i, int32_t j) {
   double w = node_w(em, i), T = fabs(node_T(em, j));
@@ -326,8 +326,8 @@ static int build_default_map(hev__em *em, const hev__em_params *p, hev__err *err
   for (int32_t i = 0; i < em->n_speed; i++)
     for (int32_t j = TORQUE_HALF; j < em->n_torque; j++) {
       double *c = cell(em, i, j);
-      double e = 1.0 / (1.0 + lambda_pk * fmax(*c / l_min, 1.0));
-      *c = fmax(fmin(e, eta_pk), EFF_FLOOR);
+      double e = 1.0 / (1.0 + lambda_pk * hev__fmax(*c / l_min, 1.0));
+      *c = hev__fmax(hev__fmin(e, eta_pk), EFF_FLOOR);
     }
   *cell(em, i_pk, j_pk) = eta_pk;
   for (int32_t i = 0; i < em->n_speed; i++)
@@ -341,8 +341,8 @@ static double user_eff(const hev__em_params *p, int mirrored, double rpm, double
   const double *s = p->map_speed_rpm, *t = p->map_torque_Nm, *f = p->map_efficiency;
   int32_t ns = p->n_speed, nt = p->n_torque;
   if (mirrored) T = fabs(T);
-  rpm = fmin(fmax(rpm, s[0]), s[ns - 1]);
-  T = fmin(fmax(T, t[0]), t[nt - 1]);
+  rpm = hev__fmin(hev__fmax(rpm, s[0]), s[ns - 1]);
+  T = hev__fmin(hev__fmax(T, t[0]), t[nt - 1]);
   int32_t i = 0, j = 0;
   while (i < ns - 2 && s[i + 1] <= rpm) i++;
   while (j < nt - 2 && t[j + 1] <= T) j++;
@@ -358,7 +358,7 @@ static void build_user_map(hev__em *em, const hev__em_params *p) {
   for (int32_t i = 0; i < em->n_speed; i++)
     for (int32_t j = 0; j < em->n_torque; j++) {
       double e = user_eff(p, em->mirrored, node_w(em, i) / RPM, node_T(em, j));
-      *cell(em, i, j) = fmax(fmin(e, 1.0), EFF_FLOOR);
+      *cell(em, i, j) = hev__fmax(hev__fmin(e, 1.0), EFF_FLOOR);
     }
 }
 
@@ -453,11 +453,11 @@ double hev__em_default_peak_efficiency(double rated_power_W) {
   if (!t || cl < 0 || cs < 0 || t->nrows < 1) /* a build defect; the closed form of the shipped table */
     return 0.93 + 0.02 * f;
   double large_max = 0.0;
-  for (int32_t k = 0; k < t->nrows; k++) large_max = fmax(large_max, t->data[(size_t)k * (size_t)t->ncols + (size_t)cl]);
+  for (int32_t k = 0; k < t->nrows; k++) large_max = hev__fmax(large_max, t->data[(size_t)k * (size_t)t->ncols + (size_t)cl]);
   double best = 0.0;
   for (int32_t k = 0; k < t->nrows; k++) {
     const double *row = t->data + (size_t)k * (size_t)t->ncols;
-    best = fmax(best, f * (row[cl] + (FASTSIM_MODERN_MAX - large_max)) + (1.0 - f) * row[cs]);
+    best = hev__fmax(best, f * (row[cl] + (FASTSIM_MODERN_MAX - large_max)) + (1.0 - f) * row[cs]);
   }
   return best;
 }
@@ -466,20 +466,16 @@ double hev__em_default_peak_efficiency(double rated_power_W) {
 
 static double speed_limit(const hev__em *em) { return em->max_speed_radps * (1.0 + FEAS_TOL); }
 
-/* fmin(a, b) for a that is not NaN, without the library call: the column
- * layout of the candidate search looks machines up several times a step. */
-static inline double min_not_nan(double a, double b) { return b < a ? b : a; }
-
 double hev__em_max_motor_torque(const hev__em *em, double w_radps) {
   double aw = fabs(w_radps);
   if (!(aw <= speed_limit(em))) return 0.0; /* also NaN */
-  return min_not_nan(em->max_torque_Nm, em->max_motor_power_W / aw); /* aw = 0: max torque */
+  return hev__fmin(em->max_torque_Nm, em->max_motor_power_W / aw); /* aw = 0: max torque */
 }
 
 double hev__em_max_generator_torque(const hev__em *em, double w_radps) {
   double aw = fabs(w_radps);
   if (!(aw <= speed_limit(em))) return 0.0;
-  return -min_not_nan(em->max_torque_Nm, em->max_generator_power_W / aw);
+  return -hev__fmin(em->max_torque_Nm, em->max_generator_power_W / aw);
 }
 
 void hev__em_torque_range(const hev__em *em, double w_radps, double *T_lo_Nm, double *T_hi_Nm) {
@@ -503,11 +499,11 @@ double hev__em_efficiency(const hev__em *em, double w_radps, double T_Nm) {
     w_radps = -w_radps;
     T_Nm = -T_Nm;
   }
-  double x = fmin(fmin(fmax(w_radps, 0.0), em->max_speed_radps) * em->inv_dspeed, (double)(em->n_speed - 1));
+  double x = hev__fmin(hev__fmin(hev__fmax(w_radps, 0.0), em->max_speed_radps) * em->inv_dspeed, (double)(em->n_speed - 1));
   int32_t i = (int32_t)x;
   if (i > em->n_speed - 2) i = em->n_speed - 2;
   double a = x - i;
-  double y = fmin(fmax(T_Nm * em->inv_dtorque + TORQUE_HALF, 0.0), (double)(em->n_torque - 1));
+  double y = hev__fmin(hev__fmax(T_Nm * em->inv_dtorque + TORQUE_HALF, 0.0), (double)(em->n_torque - 1));
   int32_t j = (int32_t)y;
   if (j > em->n_torque - 2) j = em->n_torque - 2;
   double b = y - j;
@@ -530,7 +526,7 @@ void hev__em_row_at_limits(const hev__em *em, double w_radps, double mot, double
   double w = w_radps < 0.0 ? -w_radps : w_radps; /* section 5: the map at (|w|, T sign(w)) */
   /* fmin(fmin(fmax(w, 0), max speed) * inv_dspeed, n_speed - 1): NaN and
    * -0 read as +0 as fmax gives them, then nothing is NaN */
-  double x = min_not_nan(min_not_nan(w > 0.0 ? w : 0.0, em->max_speed_radps) * em->inv_dspeed,
+  double x = hev__fmin(hev__fmin(w > 0.0 ? w : 0.0, em->max_speed_radps) * em->inv_dspeed,
                          (double)(em->n_speed - 1));
   int32_t i = (int32_t)x;
   if (i > em->n_speed - 2) i = em->n_speed - 2;

@@ -215,13 +215,13 @@ static void fam_prepare(fam_at *f, const src_view *src, int32_t m, double nn) {
   for (int32_t q = 0; q < m; q++) {
     const src_view *s = &src[q];
     double n_lo = sv_rpm(s, 0) * RPM / s->w_r, n_hi = sv_rpm(s, s->ns - 1) * RPM / s->w_r;
-    double x = fmin(fmax(nn, n_lo), n_hi);
+    double x = hev__fmin(hev__fmax(nn, n_lo), n_hi);
     int32_t k = 0;
     while (k < s->ns - 2 && sv_rpm(s, k + 1) * RPM / s->w_r <= x) k++;
     double x0 = sv_rpm(s, k) * RPM / s->w_r, x1 = sv_rpm(s, k + 1) * RPM / s->w_r;
     f->s[q] = s;
     f->k[q] = k;
-    f->a[q] = fmin(fmax((x - x0) / (x1 - x0), 0.0), 1.0);
+    f->a[q] = hev__fmin(hev__fmax((x - x0) / (x1 - x0), 0.0), 1.0);
     sv_row(s, k, &f->r0[q]);
     sv_row(s, k + 1, &f->r1[q]);
   }
@@ -355,13 +355,13 @@ static int default_full_load(hev__ice *ice, const hev__ice_params *p, hev__err *
                                                               : "power_frac_positive_ignition");
   if (cx < 0 || cy < 0 || t->nrows < 2) return src_fail(err, name, "bad columns");
   double y_max = 0.0;
-  for (int32_t k = 0; k < t->nrows; k++) y_max = fmax(y_max, t->data[(size_t)k * (size_t)t->ncols + (size_t)cy]);
+  for (int32_t k = 0; k < t->nrows; k++) y_max = hev__fmax(y_max, t->data[(size_t)k * (size_t)t->ncols + (size_t)cy]);
   if (!(y_max > 0.0)) return src_fail(err, name, "no positive power");
   for (int32_t i = 0; i < ice->n_speed; i++) {
     double w = ice->speed0_radps + i * ice->dspeed_radps;
     double nn = (w - ice->idle_speed_radps) / (ice->rated_speed_radps - ice->idle_speed_radps);
     double x0 = t->data[cx], x1 = t->data[(size_t)(t->nrows - 1) * (size_t)t->ncols + (size_t)cx];
-    nn = fmin(fmax(nn, x0), x1);
+    nn = hev__fmin(hev__fmax(nn, x0), x1);
     double y = t->data[cy];
     for (int32_t k = 1; k < t->nrows; k++) {
       const double *r0 = t->data + (size_t)(k - 1) * (size_t)t->ncols, *r1 = r0 + t->ncols;
@@ -426,11 +426,11 @@ static double grid_peak(hev__ice *ice, int set_location) {
  * the grid's first two torque columns, bounded (section 7). */
 static double user_drag(const hev__ice *ice, int32_t i, double T_rated) {
   const double *row = ice->fuel_g_per_s + (size_t)i * (size_t)ice->n_torque;
-  double hi = fmin(ice->torque0_Nm, 0.0), lo = hi + DRAG_MIN_REL * T_rated;
+  double hi = hev__fmin(ice->torque0_Nm, 0.0), lo = hi + DRAG_MIN_REL * T_rated;
   double slope = (row[1] - row[0]) * ice->inv_dtorque;
   if (!(row[0] > 0.0)) return hi;
   if (!(slope > 0.0)) return lo;
-  return fmin(fmax(ice->torque0_Nm - row[0] / slope, lo), hi);
+  return hev__fmin(hev__fmax(ice->torque0_Nm - row[0] / slope, lo), hi);
 }
 
 static int build_default_map(hev__ice *ice, const hev__ice_params *p, hev__err *err) {
@@ -458,7 +458,7 @@ static int build_default_map(hev__ice *ice, const hev__ice_params *p, hev__err *
     }
     /* Drag (section 4): zero of the family's Willans line at T = 0. */
     double psi0 = fam_psi(&f, 0.0), d = psi0 > 0.0 ? -psi0 / fam_slope(&f) : DRAG_MAX_REL;
-    ice->drag_Nm[i] = fmin(fmax(d, DRAG_MIN_REL), DRAG_MAX_REL) * T_r;
+    ice->drag_Nm[i] = hev__fmin(hev__fmax(d, DRAG_MIN_REL), DRAG_MAX_REL) * T_r;
   }
   /* Renormalise on the built engine's own full-load region so that the
    * peak is exactly the parameter (section 1). */
@@ -580,7 +580,7 @@ int hev__ice_build(hev__ice *ice, const hev__ice_params *p, const hev__alloc *a,
     for (int32_t i = 0; i < ice->n_speed; i++) {
       double w = ice->speed0_radps + i * ice->dspeed_radps;
       ice->full_load_Nm[i] = interp_clamped(p->full_load_speed_rpm, p->full_load_torque_Nm, p->n_full_load, w / RPM);
-      if (w <= ice->max_speed_radps * (1.0 + FL_TOL)) p_max = fmax(p_max, ice->full_load_Nm[i] * w);
+      if (w <= ice->max_speed_radps * (1.0 + FL_TOL)) p_max = hev__fmax(p_max, ice->full_load_Nm[i] * w);
     }
     if (!(fabs(p_max / ice->rated_power_W - 1.0) <= USER_POWER_TOL)) {
       st = hev__fail(err, HEV_ERR_INCONSISTENT,
@@ -597,10 +597,10 @@ int hev__ice_build(hev__ice *ice, const hev__ice_params *p, const hev__alloc *a,
    * default maps; below it the Willans segment is analytic) to the highest
    * full-load (or user map) torque. */
   double t_top = 0.0;
-  for (int32_t i = 0; i < ice->n_speed; i++) t_top = fmax(t_top, ice->full_load_Nm[i]);
+  for (int32_t i = 0; i < ice->n_speed; i++) t_top = hev__fmax(t_top, ice->full_load_Nm[i]);
   if (ice->user_map) {
     ice->torque0_Nm = p->map_torque_Nm[0];
-    t_top = fmax(t_top, p->map_torque_Nm[p->n_torque - 1]);
+    t_top = hev__fmax(t_top, p->map_torque_Nm[p->n_torque - 1]);
   }
   if (!(t_top > ice->torque0_Nm)) {
     st = hev__fail(err, HEV_ERR_INCONSISTENT, "ice: full-load torque (%.10g N*m) is not above the map's lowest torque",
@@ -641,7 +641,7 @@ void hev__ice_free(hev__ice *ice, const hev__alloc *a) {
 
 /* Speed index and weight; speeds clamped to [idle, max] (NaN -> idle). */
 static inline int32_t speed_cell(const hev__ice *ice, double w, double *a) {
-  double x = (fmin(fmax(w, ice->speed0_radps), ice->max_speed_radps) - ice->speed0_radps) * ice->inv_dspeed;
+  double x = (hev__fmin(hev__fmax(w, ice->speed0_radps), ice->max_speed_radps) - ice->speed0_radps) * ice->inv_dspeed;
   int32_t i = (int32_t)x; /* 0 <= x <= n_speed - 1 since max speed <= the last node */
   if (i > ice->n_speed - 2) i = ice->n_speed - 2;
   *a = x - i;

@@ -431,7 +431,7 @@ static void deepen(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column 
     gen_nodes(pt, hs, j_gen, c->w_ice, c);
     c->p_gen_max = 0.0;
     for (int32_t i = 0; i < c->n_gen; i++) c->p_gen_max += c->gen[i]->cap_gen;
-    if (hs->idle_fit) c->p_gen_max = fmin(c->p_gen_max, fmax(0.0, hs->idle_p_gen_W));
+    if (hs->idle_fit) c->p_gen_max = hev__fmin(c->p_gen_max, hev__fmax(0.0, hs->idle_p_gen_W));
     break;
   }
   case HEV__COL_ELECTRIC:
