@@ -187,6 +187,12 @@ static int advance_states(struct hev_vehicle *v, const hev__op *op, double soc, 
   return HEV_OK;
 }
 
+/* The bytes of the thermal network's node temperatures (its nodes only:
+ * the array has room for the most a network may have). */
+static size_t node_bytes(const struct hev_vehicle *v) {
+  return (size_t)v->pt.thermal_net.p.n_nodes * sizeof v->node_T_C[0];
+}
+
 /* The columns of candidates for demand d and the optimiser's choice among
  * them, admitted or not by the supervisor and the ICE manager; 0 if none
  * is feasible. */
@@ -432,7 +438,7 @@ static int hybrid_step(struct hev_vehicle *v, const hev__demand *d, double dt, d
                      (int)v->tot.steps + 1, op->loss_clutch_W, op->loss_gearbox_W, op->loss_fd_W, op->loss_em_W,
                      op->loss_dcdc_W, op->brake_power_W);
   double soc_next = 0.0, T[HEV__THERMAL_MAX_NODES];
-  memcpy(T, v->node_T_C, sizeof T);
+  memcpy(T, v->node_T_C, node_bytes(v));
   int adv = advance_states(v, op, soc, dt, &soc_next, T);
   if (adv) return adv;
   double stored = hev__battery_energy_between(&pt->battery, soc, soc_next); /* > 0 charged */
@@ -463,7 +469,7 @@ static int hybrid_step(struct hev_vehicle *v, const hev__demand *d, double dt, d
     st->em_power_mech_W[p] = op->em_mech_W[p];
     st->em_power_el_W[p] = op->em_el_W[p];
   }
-  memcpy(v->node_T_C, T, sizeof T);
+  memcpy(v->node_T_C, T, node_bytes(v));
   v->ice_state.temperature_C = T[HEV__THERMAL_ICE];
   st->battery_temperature_C = T[HEV__THERMAL_BATTERY];
   /* counts the starts (off -> on) the ICE manager's state sees */
@@ -510,7 +516,7 @@ int hev__vehicle_step(struct hev_vehicle *v, double dt, double speed, double acc
    * candidate: the choice of gear does not change) */
   op->fuel_g_per_s *= hev__ice_cold_fuel_factor(&v->pt.thermal, v->ice_state.temperature_C);
   double soc_unused = 0.0, T[HEV__THERMAL_MAX_NODES];
-  memcpy(T, v->node_T_C, sizeof T);
+  memcpy(T, v->node_T_C, node_bytes(v));
   int st = advance_states(v, op, 0.0, dt, &soc_unused, T);
   if (st) return st;
   int32_t mode = d.speed_mps <= 0.0 ? HEV_MODE_STANDSTILL : d.power_W < 0.0 ? HEV_MODE_BRAKE : HEV_MODE_ICE;
@@ -520,7 +526,7 @@ int hev__vehicle_step(struct hev_vehicle *v, double dt, double speed, double acc
   v->tot.time_propulsion_s[op->mode] += dt;
   update_state(v, op, &d, dt, accel, slope, deficit, mode, v->pt.aux_power_W);
   v->state.supervisor_state = HEV_SUPERVISOR_ICE;
-  memcpy(v->node_T_C, T, sizeof T);
+  memcpy(v->node_T_C, T, node_bytes(v));
   v->ice_state.temperature_C = T[HEV__THERMAL_ICE];
   v->state.ice_temperature_C = T[HEV__THERMAL_ICE];
   v->state.battery_temperature_C = T[HEV__THERMAL_BATTERY];
