@@ -19,6 +19,7 @@ option(HEVSIM_WERROR "Treat warnings as errors" OFF)
 option(HEVSIM_BUILD_TESTS "Build the tests" ON)
 option(HEVSIM_BUILD_CLI "Build the hevsim command-line tool" ON)
 option(HEVSIM_BUILD_BENCH "Build the benchmarks in bench/ (not run by the tests)" ON)
+option(HEVSIM_LTO "Link-time optimisation of the shared library (GCC, optimised builds)" ON)
 set(HEVSIM_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 set(HEVSIM_WITH_AVX2 AUTO CACHE STRING "AVX2 candidate search, used when the processor has AVX2 (AUTO, ON, OFF)")
 set_property(CACHE HEVSIM_WITH_AVX2 PROPERTY STRINGS AUTO ON OFF)
@@ -136,27 +137,12 @@ add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/generated/hev_tables.c
 
 # -------------------------------------------------------------- library
 file(GLOB_RECURSE HEV_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib/*.c)
-add_library(hevsim_obj OBJECT ${HEV_LIB_SOURCES} ${PROJECT_BINARY_DIR}/generated/hev_tables.c)
 # Installed, all public headers sit in include/hevsim. In the build tree the
 # generated hevsim_version.h is in the binary dir: its include/ and
 # include/hevsim are both searched, so it is found as "hevsim/hevsim_version.h"
 # and as "hevsim_version.h".
 set(HEV_BUILD_INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include
                            ${PROJECT_BINARY_DIR}/include/hevsim)
-target_include_directories(hevsim_obj
-  PUBLIC "$<BUILD_INTERFACE:${HEV_BUILD_INCLUDE_DIRS}>"
-  PRIVATE ${PROJECT_SOURCE_DIR}/lib)
-target_compile_options(hevsim_obj PRIVATE ${HEV_WARNINGS})
-# No fused multiply-add contraction: the candidate search and the full
-# evaluation of the chosen candidate are the same code inlined twice, and
-# must give the same numbers to the last bit (tests/unit/test_candidates.c).
-if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(hevsim_obj PRIVATE -ffp-contract=off)
-  # DWARF in every build type (it changes no code): the ABI check reads the
-  # library's types from it (abi/, docs/abi.md); `cmake --install --strip`
-  # removes it.
-  target_compile_options(hevsim_obj PRIVATE -g)
-endif()
 # The candidate search in AVX2 lanes (lib/powertrain/column_avx2.c,
 # lib/control/optimiser_avx2.c): those files are built with -mavx2 and
 # called only when the processor has AVX2 (__builtin_cpu_supports);
@@ -177,21 +163,66 @@ if(HEVSIM_WITH_AVX2 STREQUAL "ON" AND NOT HEVSIM_HAVE_AVX2)
   message(FATAL_ERROR "HEVSIM_WITH_AVX2=ON needs GCC or Clang on x86-64 with -mavx2")
 endif()
 message(STATUS "hevsim: AVX2 candidate search=${HEVSIM_HAVE_AVX2}")
-target_compile_definitions(hevsim_obj PRIVATE HEVSIM_HAVE_CVODE=${HEVSIM_HAVE_CVODE}
-                                              HEVSIM_HAVE_KLU=${HEVSIM_HAVE_KLU} HEVSIM_HAVE_AVX2=${HEVSIM_HAVE_AVX2})
-target_link_libraries(hevsim_obj PRIVATE PkgConfig::JANSSON hev_dep_csv)
-if(HEVSIM_HAVE_OPENMP)
-  target_link_libraries(hevsim_obj PRIVATE OpenMP::OpenMP_C)
+
+# The library's objects, as target tgt (the archive's and the tests'; with
+# link-time optimisation the shared library's again, below).
+function(hev_library_objects tgt)
+  add_library(${tgt} OBJECT ${HEV_LIB_SOURCES} ${PROJECT_BINARY_DIR}/generated/hev_tables.c)
+  target_include_directories(${tgt}
+    PUBLIC "$<BUILD_INTERFACE:${HEV_BUILD_INCLUDE_DIRS}>"
+    PRIVATE ${PROJECT_SOURCE_DIR}/lib)
+  target_compile_options(${tgt} PRIVATE ${HEV_WARNINGS})
+  # No fused multiply-add contraction: the candidate search and the full
+  # evaluation of the chosen candidate are the same code inlined twice, and
+  # must give the same numbers to the last bit (tests/unit/test_candidates.c).
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${tgt} PRIVATE -ffp-contract=off)
+    # DWARF in every build type (it changes no code): the ABI check reads the
+    # library's types from it (abi/, docs/abi.md); `cmake --install --strip`
+    # removes it.
+    target_compile_options(${tgt} PRIVATE -g)
+  endif()
+  target_compile_definitions(${tgt} PRIVATE HEVSIM_HAVE_CVODE=${HEVSIM_HAVE_CVODE}
+                                            HEVSIM_HAVE_KLU=${HEVSIM_HAVE_KLU} HEVSIM_HAVE_AVX2=${HEVSIM_HAVE_AVX2})
+  target_link_libraries(${tgt} PRIVATE PkgConfig::JANSSON hev_dep_csv)
+  if(HEVSIM_HAVE_OPENMP)
+    target_link_libraries(${tgt} PRIVATE OpenMP::OpenMP_C)
+  endif()
+  if(HEVSIM_HAVE_CVODE)
+    target_include_directories(${tgt} SYSTEM PRIVATE ${CVODE_INCLUDE_DIR})
+  endif()
+  if(HEVSIM_HAVE_KLU)
+    target_include_directories(${tgt} SYSTEM PRIVATE ${KLU_INCLUDE_DIR})
+  endif()
+endfunction()
+hev_library_objects(hevsim_obj)
+
+# Link-time optimisation of the shared library (GCC, an optimised build, no
+# sanitizers): a step's small functions in other files (the battery's
+# limits, the machines' and the ICE's look-ups) are inlined into it; the
+# results are the same to the bit, about 6 % faster (docs/performance.md).
+# Its objects are built a second time, with -flto: objects with LTO code in
+# the static archive would make a program linked with it run the link-time
+# optimiser, under its own warning flags.
+set(HEVSIM_HAVE_LTO 0)
+if(HEVSIM_LTO AND CMAKE_C_COMPILER_ID STREQUAL "GNU" AND NOT HEVSIM_SANITIZE
+   AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT HEV_IPO_OK LANGUAGES C)
+  if(HEV_IPO_OK)
+    set(HEVSIM_HAVE_LTO 1)
+  endif()
 endif()
-if(HEVSIM_HAVE_CVODE)
-  target_include_directories(hevsim_obj SYSTEM PRIVATE ${CVODE_INCLUDE_DIR})
-endif()
-if(HEVSIM_HAVE_KLU)
-  target_include_directories(hevsim_obj SYSTEM PRIVATE ${KLU_INCLUDE_DIR})
+message(STATUS "hevsim: link-time optimisation of the shared library=${HEVSIM_HAVE_LTO}")
+set(HEV_SHARED_OBJECTS hevsim_obj)
+if(HEVSIM_HAVE_LTO)
+  hev_library_objects(hevsim_lto_obj)
+  target_compile_options(hevsim_lto_obj PRIVATE -flto=auto -fno-fat-lto-objects)
+  set(HEV_SHARED_OBJECTS hevsim_lto_obj)
 endif()
 
 set(HEV_VERSION_SCRIPT ${PROJECT_SOURCE_DIR}/lib/hevsim.map)
-add_library(hevsim SHARED $<TARGET_OBJECTS:hevsim_obj>)
+add_library(hevsim SHARED $<TARGET_OBJECTS:${HEV_SHARED_OBJECTS}>)
 target_link_libraries(hevsim PRIVATE PkgConfig::JANSSON hev_dep_csv m)
 if(HEVSIM_HAVE_OPENMP)
   target_link_libraries(hevsim PRIVATE OpenMP::OpenMP_C)
@@ -213,6 +244,9 @@ if(NOT HEVSIM_SANITIZE)
 endif()
 set_target_properties(hevsim PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                         LINK_DEPENDS ${HEV_VERSION_SCRIPT})
+if(HEVSIM_HAVE_LTO)
+  target_link_options(hevsim PRIVATE -flto=auto -ffp-contract=off ${HEV_WARNINGS}) # the link compiles
+endif()
 
 add_library(hevsim_static STATIC $<TARGET_OBJECTS:hevsim_obj>)
 set_target_properties(hevsim_static PROPERTIES OUTPUT_NAME hevsim)

@@ -253,7 +253,7 @@ static int32_t traction_parts(const hev__powertrain *pt, hev__hybrid_step *hs, i
   if (a->j_prop[HEV_EM_P2]) lo = hs->gear_lo + 1, hi = hs->gear_hi + 1;
   if (count_only) return hi - lo + 1;
   for (int32_t g = lo; g <= hi; g++) {
-    hev__column tc;
+    hev__column tc = {0}; /* traction_nodes sets what traction_1 reads */
     traction_nodes(pt, hs, a, g, &tc);
     hev__op *op = &hs->traction[k];
     hev__cand *r = &hs->trac_cand[k++];

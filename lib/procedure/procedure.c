@@ -77,7 +77,7 @@ static int run(const ctx *c, hev_run_options *o, run_out *r) {
   if (st) return st;
   r->co2_g_per_km = r->s.co2_g_per_km;
   if (c->procedure == HEV_PROCEDURE_FTP75) { /* three bags of FTP-75, or four of the UDDS driven twice */
-    double m[4], d[4];
+    double m[4] = {0.0, 0.0, 0.0, 0.0}, d[4] = {0.0, 0.0, 0.0, 0.0}; /* an FTP-75 has 3 bags, a double UDDS 4 */
     for (int i = 0; i < 4 && i < r->s.n_phases; i++) m[i] = r->ph[i].co2_g, d[i] = r->ph[i].distance_km;
     r->co2_g_per_km = r->s.n_phases == 4 ? hev__ftp_4bag_weighted(m, d) : hev__ftp75_weighted(m, d);
   }
