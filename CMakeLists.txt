@@ -163,6 +163,20 @@ if(HEVSIM_WITH_AVX2 STREQUAL "ON" AND NOT HEVSIM_HAVE_AVX2)
   message(FATAL_ERROR "HEVSIM_WITH_AVX2=ON needs GCC or Clang on x86-64 with -mavx2")
 endif()
 message(STATUS "hevsim: AVX2 candidate search=${HEVSIM_HAVE_AVX2}")
+# Block moves and clears of a few hundred bytes (an operating point, a
+# column, a memo's record: one of each or more a step) as SSE loops, not
+# `rep stos`/`rep movs`, whose start-up costs more than the move at these
+# sizes on the x86-64 machines measured (docs/performance.md); larger ones
+# call the C library. Code only: the results are the same bits.
+set(HEV_STRINGOP_FLAGS "")
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(_strategy "vector_loop:2048:noalign,libcall:-1:noalign")
+  include(CheckCCompilerFlag)
+  check_c_compiler_flag("-mmemset-strategy=${_strategy} -mmemcpy-strategy=${_strategy}" HEV_CC_HAS_STRINGOP_STRATEGY)
+  if(HEV_CC_HAS_STRINGOP_STRATEGY)
+    set(HEV_STRINGOP_FLAGS -mmemset-strategy=${_strategy} -mmemcpy-strategy=${_strategy})
+  endif()
+endif()
 
 # The library's objects, as target tgt (the archive's and the tests'; with
 # link-time optimisation the shared library's again, below).
@@ -171,7 +185,7 @@ function(hev_library_objects tgt)
   target_include_directories(${tgt}
     PUBLIC "$<BUILD_INTERFACE:${HEV_BUILD_INCLUDE_DIRS}>"
     PRIVATE ${PROJECT_SOURCE_DIR}/lib)
-  target_compile_options(${tgt} PRIVATE ${HEV_WARNINGS})
+  target_compile_options(${tgt} PRIVATE ${HEV_WARNINGS} ${HEV_STRINGOP_FLAGS})
   # No fused multiply-add contraction: the candidate search and the full
   # evaluation of the chosen candidate are the same code inlined twice, and
   # must give the same numbers to the last bit (tests/unit/test_candidates.c).
@@ -245,7 +259,7 @@ endif()
 set_target_properties(hevsim PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                         LINK_DEPENDS ${HEV_VERSION_SCRIPT})
 if(HEVSIM_HAVE_LTO)
-  target_link_options(hevsim PRIVATE -flto=auto -ffp-contract=off ${HEV_WARNINGS}) # the link compiles
+  target_link_options(hevsim PRIVATE -flto=auto -ffp-contract=off ${HEV_WARNINGS} ${HEV_STRINGOP_FLAGS}) # the link compiles
 endif()
 
 add_library(hevsim_static STATIC $<TARGET_OBJECTS:hevsim_obj>)
