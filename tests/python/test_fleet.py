@@ -154,3 +154,21 @@ def test_figures_a_run_does_not_have_are_none():
     assert isinstance(proc["co2_g_per_km"], float) and isinstance(cyc["fuel_g"], float)
     assert cyc["co2_weighted_g_per_km"] is None and proc["fuel_g"] is None  # the other kind's figures
     assert (proc["cycle"], cyc["procedure"], proc["error"]) == ("", "", "")  # text columns stay str
+
+
+def test_gear_selection_rule_as_a_column():
+    """gearbox.selection = rule as a fleet column is the spec's key: the same figures as
+    hevsim.run with it set, and fewer gear changes than the default's candidates."""
+    rows = [{"id": "cand", "base": "parallel-full-suv"},
+            {"id": "rule", "base": "parallel-full-suv", "gearbox.selection": "rule"}]
+    out = hevsim.fleet(rows, cycles=["wltc3b"], jobs=1)
+    assert [r["status"] for r in out] == ["ok", "ok"]
+    spec = hevsim.Spec.from_preset("parallel-full-suv")
+    spec["gearbox.selection"] = "rule"
+    ref = hevsim.run(spec, "wltc3b", trace=False).summary
+    assert out[1]["co2_g_per_km"] == ref["co2_g_per_km"]
+    assert out[1]["gear_shifts"] == ref["gear_shifts"]
+    assert out[1]["gear_shifts"] < out[0]["gear_shifts"]
+    bad = hevsim.fleet([{"id": "split", "base": "powersplit-full-hatchback", "gearbox.selection": "rule"}],
+                       cycles=["wltc3b"], jobs=1)
+    assert bad[0]["status"] != "ok" and "gearbox.selection: given, but no gear carries torque" in bad[0]["error"]
