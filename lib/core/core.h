@@ -32,11 +32,14 @@ void *hev__calloc(const hev__alloc *a, size_t count, size_t size);
 void hev__free(const hev__alloc *a, void *ptr);
 char *hev__strdup(const hev__alloc *a, const char *s);
 
-/* fmin and fmax as the C library gives them (a NaN argument yields the
- * other; on a tie, +0 against -0, the first argument, as glibc's), without
- * its function call: a step of the hybrid model takes a few dozen. */
-static inline double hev__fmin(double x, double y) { return y < x || x != x ? y : x; }
-static inline double hev__fmax(double x, double y) { return y > x || x != x ? y : x; }
+/* fmin and fmax as glibc's on x86-64 give them, without the function call
+ * (a step of the hybrid model takes a few dozen): a NaN argument yields the
+ * other, two NaNs the first, and a tie (+0 against -0) the second argument.
+ * The C standard leaves the tie and the NaNs' payloads to the library: these
+ * make the results the same on every platform. tests/unit/test_minmax.c
+ * checks them against the C library. */
+static inline double hev__fmin(double x, double y) { return x < y || y != y ? x : y; }
+static inline double hev__fmax(double x, double y) { return x > y || y != y ? x : y; }
 
 /* Error text of one handle. */
 #define HEV__ERR_LEN 1024

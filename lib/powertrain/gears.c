@@ -9,33 +9,56 @@
  * SPDX-License-Identifier: BSD-3-Clause */
 #include "powertrain/powertrain.h"
 
-/* The rule: among the gears whose ICE speed is admissible (at most
- * ice.max_speed_rpm; from second gear on at least the shift speed), the
- * highest in which the ICE alone delivers the demand within the torque
+/* Whether the machines that turn with the gearbox input in gear (P2 at
+ * its speed, P0 and P1 on the crank at the ICE's) are within their speed
+ * limits: a gear that spins one beyond it has no candidate at all. */
+static int machines_turn(const hev__powertrain *pt, double w_in, double w_ice) {
+  static const int32_t pos[] = {HEV_EM_P2, HEV_EM_P1, HEV_EM_P0};
+  for (int k = 0; k < 3; k++) {
+    const hev__em *em = &pt->em[pos[k]];
+    double w = (pos[k] == HEV_EM_P2 ? w_in : w_ice) * em->reduction;
+    if (pt->has_em[pos[k]] && w > em->max_speed_radps * (1.0 + 1e-9)) return 0;
+  }
+  return 1;
+}
+
+/* The rule: among the admissible gears (the ICE's speed at most
+ * ice.max_speed_rpm and, from second gear on, at least the shift speed; the
+ * machines on the gearbox input and the crank within their speed limits),
+ * the highest in which the ICE alone delivers the demand within the torque
  * reserve; else the highest in which it does at full load; else the one in
- * which it delivers the most power (hev__limit_op's). Braking asks for no
- * torque: the highest admissible gear. No admissible gear (faster than
- * top gear allows the ICE): top gear, for the machines behind the clutch.
- * At rest (a series drive's traction part there): first gear. */
+ * which it delivers the most power (hev__limit_op's). Braking: the highest
+ * admissible gear that turns the ICE fast enough for fuel cut-off, else the
+ * highest admissible. No admissible gear (faster than top gear allows the
+ * ICE): top gear, for the machines behind the clutch. At rest (a series
+ * drive's traction part there): first gear. */
 static int32_t rule_gear(const hev__powertrain *pt, double w_fd, double p_gb_in_W) {
   const hev__ice *ice = &pt->ice;
-  double p = p_gb_in_W > 0.0 ? p_gb_in_W : 0.0, most = -INFINITY;
-  int32_t in_full_load = -1, strongest = -1;
+  int braking = !(p_gb_in_W > 0.0); /* and a NaN: asks for no torque */
+  double most = -INFINITY;
+  int32_t in_full_load = -1, strongest = -1, admissible = -1;
   /* from the top: the first gear within the reserve is the rule's (mostly
    * the highest admissible one, one look-up of the full-load curve) */
   for (int32_t g = pt->gb.n_gears - 1; g >= 0; g--) {
     double w_in = w_fd * pt->gb.ratio[g];
     if (w_in > ice->max_speed_radps || (g > 0 && w_in < pt->shift_min_radps)) continue;
     double w_ice = g == 0 && w_in < pt->launch_radps ? pt->launch_radps : w_in; /* the launch clutch slips */
-    double t_ice = p / w_in + pt->aux_power_W / w_ice, t_max = hev__ice_max_torque(ice, w_ice);
+    if (!machines_turn(pt, w_in, w_ice)) continue;
+    if (braking) {
+      if (w_in >= pt->cutoff_radps) return g;
+      if (admissible < 0) admissible = g;
+      continue;
+    }
+    double t_ice = p_gb_in_W / w_in + pt->aux_power_W / w_ice, t_max = hev__ice_max_torque(ice, w_ice);
     if (t_ice <= (1.0 - pt->torque_reserve) * t_max) return g;
     if (t_ice <= t_max && in_full_load < 0) in_full_load = g;
-    double p_clutch = (t_max - pt->aux_power_W / w_ice) * w_in;
+    double t_clutch = t_max - pt->aux_power_W / w_ice, p_clutch = (t_clutch > 0.0 ? t_clutch : 0.0) * w_in;
     if (p_clutch >= most) { /* a tie goes to the lower gear */
       most = p_clutch;
       strongest = g;
     }
   }
+  if (admissible >= 0) return admissible;
   if (in_full_load >= 0) return in_full_load;
   return strongest >= 0 ? strongest : pt->gb.n_gears - 1;
 }

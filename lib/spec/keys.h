@@ -112,7 +112,7 @@
   NUM(GEAR_RESERVE, "gearbox.torque_reserve", "1", 0.10, 0.0, 0.9, 0, \
       "Fraction of the full-load torque a gear must leave unused to be chosen while another gear can do with it (gear-selection rule).") \
   CHO(GEAR_SELECTION, "gearbox.selection", "candidates|rule", "candidates", \
-      "How a step's gear is chosen: candidates, every admissible gear is a candidate and the optimiser chooses; rule, the gear-selection rule alone picks one before the optimiser (the paper's section 2.4.2; faster, docs/model/driveline.md). Not for a power split, nor a series drive without a P2 machine (no gear carries torque there).") \
+      "How a step's gear is chosen: candidates, every admissible gear is a candidate and the optimiser chooses; rule, the gear-selection rule alone picks one before the optimiser (the paper's section 2.4.2; faster, docs/model/driveline.md). Only where the ICE drives through the gearbox (conventional, parallel, series_parallel).") \
   NUM(CLUTCH_LAUNCH, "clutch.launch_speed_rpm", "rpm", 1300.0, 0.0, 25000.0, 0, \
       "ICE speed while the launch clutch slips in first gear.") \
   CHO(CLUTCH_DISCONNECT, "clutch.disconnect", "yes|no", "yes", \

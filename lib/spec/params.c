@@ -319,12 +319,10 @@ int hev__spec_validate_components(const struct hev_spec *s, hev__err *err) {
       (st = unused_keys(s, HEV__K_CLUTCH_LAUNCH, 2, "the ICE never drives the wheels through a clutch and the gearbox",
                         "architecture is series or power_split", err)))
     return st;
-  /* a gear carries torque where the ICE drives through the gearbox, or a
-   * P2 machine behind it (a series drive's traction) */
-  if (!hev__spec_ice_geared(s) && !(arch == HEV__ARCH_SERIES && hev__spec_has_em(s, HEV_EM_P2)) &&
-      (st = unused_keys(s, HEV__K_GEAR_SELECTION, 1, "no gear carries torque",
-                        arch == HEV__ARCH_SERIES ? "a series drive without a P2 machine" : "architecture is power_split",
-                        err)))
+  /* the gear-selection rule picks the gear of the ICE's path */
+  if (!hev__spec_ice_geared(s) &&
+      (st = unused_keys(s, HEV__K_GEAR_SELECTION, 1, "the ICE never drives the wheels through the gearbox",
+                        "architecture is series or power_split", err)))
     return st;
   for (int32_t pos = 0; pos < HEV_EM_COUNT; pos++) {
     if (!hev__spec_has_em(s, pos)) {

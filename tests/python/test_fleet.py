@@ -171,4 +171,4 @@ def test_gear_selection_rule_as_a_column():
     assert out[1]["gear_shifts"] < out[0]["gear_shifts"]
     bad = hevsim.fleet([{"id": "split", "base": "powersplit-full-hatchback", "gearbox.selection": "rule"}],
                        cycles=["wltc3b"], jobs=1)
-    assert bad[0]["status"] != "ok" and "gearbox.selection: given, but no gear carries torque" in bad[0]["error"]
+    assert bad[0]["status"] != "ok" and "gearbox.selection: given, but the ICE never drives" in bad[0]["error"]

@@ -38,7 +38,7 @@ static const struct {
                {"powersplit-full-hatchback", {"em.p4r.rated_power_kW=30"}},
                {"parallel-full-suv", {"gearbox.selection=rule"}},
                {"parallel-mild-hatchback", {"gearbox.selection=rule"}},
-               {"series-rex-hatchback", {"em.p2.rated_power_kW=60", "gearbox.ratios=[2.5, 1.5, 1.0]", "gearbox.selection=rule"}}};
+               {"series-parallel-phev-suv", {"em.p2.rated_power_kW=60", "gearbox.ratios=[2.5, 1.5, 1.0]", "gearbox.selection=rule"}}};
 static const double speeds_kmh[] = {0.0, 3.0, 12.0, 35.0, 70.0, 120.0, 165.0};
 static const double powers_kW[] = {-60.0, -8.0, -0.5, 0.0, 2.0, 12.0, 35.0, 80.0, 250.0};
 static const double socs[] = {0.12, 0.5, 0.93};

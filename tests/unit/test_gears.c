@@ -97,6 +97,54 @@ static void the_rule_by_hand(void **state) {
    * admissible, top gear for the machines behind the clutch */
   assert_int_equal(rule(&f, 70.0, 5e3), 4);
   close_vehicle(&f);
+  /* braking with the fuel cut-off at 1500 rpm (157.08 rad/s): fifth gear's
+   * 150 rad/s cannot cut the fuel, fourth's 200 can */
+  open_vehicle(&f, "conventional-hatchback", hand, "ice.fuel_cutoff_speed_rpm=1500");
+  assert_int_equal(f.car->pt.gear_rule, 0); /* the candidates: every gear */
+  f.car->pt.gear_rule = 1;
+  assert_int_equal(rule(&f, 15.0, -20e3), 3);
+  close_vehicle(&f);
+  /* gears [2, 1.9, 1] at 15 m/s: the gearbox input at 400, 380, 200 rad/s */
+  open_vehicle(&f, "conventional-hatchback", hand, "gearbox.ratios=[2, 1.9, 1]");
+  f.car->pt.gear_rule = 1;
+  /* 37 kW: 92.5, 97.4, 185 N*m, none within the reserve, two at full load:
+   * the higher of them */
+  assert_int_equal(rule(&f, 15.0, 37e3), 1);
+  /* 45 kW: 112.5, 118.4, 225 N*m, none at full load: the most power is
+   * first gear's 100 N*m at 400 rad/s (40 kW; 38 and 20 kW in the others) */
+  assert_int_equal(rule(&f, 15.0, 45e3), 0);
+  close_vehicle(&f);
+}
+
+/* A gear that spins a machine beyond its speed limit is not the rule's:
+ * parallel-full-suv with its P2 machine limited to 4500 rpm against the
+ * preset's, from a crawl to 150 km/h at three demands (the highest needs a
+ * low gear at speed). Where the two differ, the limited one is in a higher
+ * gear (the machine slower). */
+static void machines_within_their_speed(void **state) {
+  (void)state;
+  fixture f, free_p2;
+  open_vehicle(&f, "parallel-full-suv", NULL, "em.p2.max_speed_rpm=4500");
+  open_vehicle(&free_p2, "parallel-full-suv", NULL, NULL);
+  f.car->pt.gear_rule = free_p2.car->pt.gear_rule = 1;
+  const hev__powertrain *pt = &f.car->pt;
+  const hev__em *p2 = &pt->em[HEV_EM_P2];
+  int moved = 0;
+  for (double kmh = 1.0; kmh <= 150.0; kmh += 1.0) {
+    const double powers[] = {-15e3, 40e3, 120e3};
+    for (int k = 0; k < 3; k++) {
+      double w_fd = kmh / 3.6 / pt->wheel_radius_m * pt->fd.ratio;
+      int32_t g = rule(&f, kmh / 3.6, powers[k]), g_free = rule(&free_p2, kmh / 3.6, powers[k]);
+      double w_in = w_fd * pt->gb.ratio[g];
+      if (w_in > pt->ice.max_speed_radps) continue; /* no gear for the ICE: top gear */
+      assert_true(w_in * p2->reduction <= p2->max_speed_radps * (1.0 + 1e-9));
+      assert_true(g >= g_free);
+      moved += g != g_free;
+    }
+  }
+  assert_true(moved > 0); /* the limit did bind */
+  close_vehicle(&free_p2);
+  close_vehicle(&f);
 }
 
 static void candidates_keep_every_gear(void **state) {
@@ -156,6 +204,7 @@ static void one_gear_a_step(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(the_rule_by_hand),
+      cmocka_unit_test(machines_within_their_speed),
       cmocka_unit_test(candidates_keep_every_gear),
       cmocka_unit_test(one_gear_a_step),
   };

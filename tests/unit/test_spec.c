@@ -168,19 +168,20 @@ static void rules_between_keys(void **state) {
                    HEV_ERR_INCONSISTENT);
   CONTAINS(hev_last_error(ctx), "clutch.disconnect: given, but the ICE never drives the wheels through a clutch and "
                                 "the gearbox (architecture is series or power_split)");
-  /* the gear-selection rule where no gear carries torque: a power split, a
-   * series drive without a P2 machine (with one, its gears do) */
+  /* the gear-selection rule where the ICE never drives through the gearbox:
+   * a power split, a series drive (with a P2 machine too) */
   assert_int_equal(hev_spec_from_json(ctx, "{\"base\": \"powersplit-full-hatchback\", \"gearbox\": {\"selection\": \"rule\"}}",
                                       &s),
                    HEV_ERR_INCONSISTENT);
-  CONTAINS(hev_last_error(ctx), "gearbox.selection: given, but no gear carries torque (architecture is power_split)");
-  assert_int_equal(hev_spec_from_json(ctx, "{\"base\": \"series-rex-hatchback\", \"gearbox\": {\"selection\": \"rule\"}}",
-                                      &s),
-                   HEV_ERR_INCONSISTENT);
-  CONTAINS(hev_last_error(ctx), "gearbox.selection: given, but no gear carries torque (a series drive without a P2 machine)");
+  CONTAINS(hev_last_error(ctx), "gearbox.selection: given, but the ICE never drives the wheels through the gearbox "
+                                "(architecture is series or power_split)");
   assert_int_equal(hev_spec_from_json(ctx,
                                       "{\"base\": \"series-rex-hatchback\", \"gearbox\": {\"selection\": \"rule\"}, "
                                       "\"em\": {\"p2\": {\"rated_power_kW\": 60}}}",
+                                      &s),
+                   HEV_ERR_INCONSISTENT);
+  CONTAINS(hev_last_error(ctx), "gearbox.selection: given, but the ICE never drives");
+  assert_int_equal(hev_spec_from_json(ctx, "{\"base\": \"series-parallel-phev-suv\", \"gearbox\": {\"selection\": \"rule\"}}",
                                       &s),
                    HEV_OK);
   hev_spec_destroy(s);
