@@ -219,8 +219,9 @@ hev_library_objects(hevsim_obj)
 # the static archive would make a program linked with it run the link-time
 # optimiser, under its own warning flags.
 set(HEVSIM_HAVE_LTO 0)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _build_type)
 if(HEVSIM_LTO AND CMAKE_C_COMPILER_ID STREQUAL "GNU" AND NOT HEVSIM_SANITIZE
-   AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
+   AND _build_type MATCHES "^(RELEASE|RELWITHDEBINFO|MINSIZEREL)$")
   include(CheckIPOSupported)
   check_ipo_supported(RESULT HEV_IPO_OK LANGUAGES C)
   if(HEV_IPO_OK)
