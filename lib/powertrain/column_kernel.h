@@ -407,7 +407,38 @@ HOT void FN(output_side)(const hev__powertrain *pt, const hev__hybrid_step *hs, 
 
 /* The ICE in the column's gear at crank power p_ice; machines fill the rest
  * (input side P2, P1, P0 first, then P3, P4). fuel_cut: the ICE dragged.
- * Slots: the input side's machines, then the output side's. */
+ * Slots: the input side's machines, then the output side's.
+ *
+ * The input side, quasi-static. On the crank (speed w_ice) the ICE's torque
+ * and the crank machines' (P1, P0, at the crank through their reductions)
+ * make the clutch's torque; the gearbox input (speed w_in) gets what the
+ * clutch passes and P2:
+ *
+ *   T_ice + T_crank = T_clutch,     P_crank = T_clutch w_ice = p_ice + P_P1 + P_P0
+ *   P_gb_in = T_clutch w_in + P_P2 = slip_factor P_crank + P_P2   (slip_factor = w_in / w_ice)
+ *   P_clutch,loss = T_clutch (w_ice - w_in) = (1 - slip_factor) P_crank
+ *
+ * and a slipping clutch (w_ice > w_in) passes torque from the crank to the
+ * gearbox only: T_clutch >= 0, P_crank >= 0. Without slip (slip_factor 1)
+ * the order of the machines changes nothing of the clutch; the rule is P2,
+ * then P1, then P0, each up to its limit, against the demand at the
+ * gearbox input P_need (hs->p_gb_in_W).
+ *
+ * With slip, the order decides how much power the clutch burns. A deficit
+ * (P_need > slip_factor p_ice) keeps P2 first: power a crank machine gave
+ * would reach the gearbox only as slip_factor of it. A surplus of a firing
+ * ICE (p_ice > 0, slip_factor p_ice > P_need) goes to the crank machines
+ * first: they take
+ *
+ *   P_P1 + P_P0 = -(p_ice - P_need / slip_factor)   (down to -p_ice, T_clutch = 0)
+ *
+ * so that the clutch passes only T_clutch = P_need / w_in, and loses
+ * (1 - slip_factor) P_need / slip_factor instead of (1 - slip_factor) p_ice;
+ * P2 takes what they cannot (P2 taking it at w_in instead would leave the
+ * ICE's surplus torque to the clutch, (1 - slip_factor) of its power lost
+ * there: at a crawl nearly all). Per lane: the crank machines' pass before
+ * P2 asks nothing of a lane without a surplus, the pass after P2 nothing
+ * of a lane with one. */
 HOT void FN(parallel_plan)(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c, hk_shape sh,
                            V p_ice, M fuel_cut, V absorb, FN(hk_plan) *restrict pl, FN(hk_cand) *restrict r OPARG) {
   double slip_factor = c->slip_factor; /* the clutch passes torque: power scales with speed */
@@ -421,6 +452,28 @@ HOT void FN(parallel_plan)(const hev__powertrain *pt, const hev__hybrid_step *hs
   V *given_in = pl->given;
   V left = hs->p_gb_in_W[c->gear - 1] - (sh.unit_slip ? p_ice : p_ice * slip_factor);
   V crank_sum = p_ice; /* power on the crank so far */
+  /* A slipping clutch with P2 and a crank machine: the ICE's surplus to the
+   * crank machines first (above). Without slip every lane takes the branch
+   * below as before. */
+  int crank_first = !sh.unit_slip && c->slip && sh.p2 && n_in > 1;
+  M surplus = MFALSE;
+  V first[HEV_EM_COUNT];
+  if (crank_first) {
+    surplus = AND(GT(p_ice, 0.0), LT(left, 0.0));
+    for (int32_t i = 1; i < n_in; i++) {
+      first[i] = SPLAT(0.0);
+      if (!ANY(surplus)) continue;
+      /* x / 1 = x exactly: skipped */
+      V ask = slip_factor != 1.0 ? left / slip_factor : left;
+      ask = SEL(LT(ask, -crank_sum), -crank_sum, ask); /* T_clutch >= 0 */
+      ask = SEL(surplus, ask, SPLAT(0.0));
+      V got;
+      FN(spread)(in_list + i, 1, ask, &got, absorb);
+      first[i] = got;
+      crank_sum = SEL(surplus, crank_sum + got, crank_sum);
+      left = SEL(surplus, slip_factor != 1.0 ? (left / slip_factor - got) * slip_factor : left - got, left);
+    }
+  }
   for (int32_t i = 0; i < n_in; i++) {
     int on_crank = !(sh.p2 && i == 0);
     /* x / 1 = x exactly: skipped */
@@ -431,14 +484,18 @@ HOT void FN(parallel_plan)(const hev__powertrain *pt, const hev__hybrid_step *hs
      * only: the crank machines may take the ICE's power, never the
      * wheels' (that would create energy in the clutch). */
     if (on_crank && !sh.unit_slip && c->slip) ask = SEL(LT(ask, -crank_sum), -crank_sum, ask);
+    /* a lane whose surplus the pass above gave the crank machines */
+    if (on_crank && crank_first) ask = SEL(surplus, SPLAT(0.0), ask);
     V got;
     FN(spread)(in_list + i, 1, ask, &got, absorb);
+    V next = scaled ? (left / slip_factor - got) * slip_factor : left - got;
+    if (on_crank && crank_first) {
+      got = SEL(surplus, first[i], got);
+      next = SEL(surplus, left, next);
+    }
     given_in[i] = got;
-    if (on_crank) crank_sum = crank_sum + got;
-    if (scaled)
-      left = (left / slip_factor - got) * slip_factor;
-    else
-      left = left - got;
+    if (on_crank) crank_sum = crank_first ? SEL(surplus, crank_sum, crank_sum + got) : crank_sum + got; /* the pass above counted it */
+    left = next;
   }
   V crank = p_ice;
   for (int32_t i = 0; i < n_in; i++)

@@ -359,6 +359,59 @@ static void no_operating_point_names_the_window(void **state) {
   hev_context_destroy(ctx);
 }
 
+/* A launch at a crawl, as wltc3b's (11 s at rest, then 0.1 km/h), with a
+ * battery that can give 0.2 kW, less than the bus's 0.32 kW of loads: the
+ * ICE must feed the bus while the launch clutch slips. The ICE runs at the
+ * launch speed; what its crank power gives beyond what the gearbox input
+ * needs through the clutch goes to the machine on the crank (P0) before P2,
+ * so P0 charges and the run completes. (With P2 first it took the surplus
+ * as torque at the gearbox input's few rpm, a few watts; the rest burnt in
+ * the clutch, and the run stopped at 0.05 km/h, step 11, with "no
+ * operating point".) */
+typedef struct crawl {
+  int slipping, p0_charging, bad;
+} crawl;
+
+static int crawl_steps(void *user, const hev_state *s) {
+  crawl *k = user;
+  if (s->clutch_slip) {
+    k->slipping++;
+    if (s->ice_on && s->em_power_el_W[HEV_EM_P0] < -1.0) k->p0_charging++;
+  }
+  if (s->deficit || s->brake_power_W < 0.0) k->bad++;
+  return 0;
+}
+
+static void launch_at_a_crawl_charges_on_the_crank(void **state) {
+  (void)state;
+  hev_context *ctx;
+  assert_int_equal(hev_context_create(NULL, &ctx), HEV_OK);
+  static const double kmh[] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.1, 0.2, 0.5, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 10, 10, 8, 5, 2, 0, 0};
+  enum { N = sizeof kmh / sizeof kmh[0] };
+  double t[N], vk[N];
+  for (int i = 0; i < N; i++) t[i] = i, vk[i] = kmh[i] / 3.6;
+  hev_cycle *c;
+  assert_int_equal(hev_cycle_from_arrays(ctx, N, t, vk, NULL, &c), HEV_OK);
+  hev_spec *s;
+  assert_int_equal(hev_spec_from_preset(ctx, "parallel-full-suv", &s), HEV_OK);
+  assert_int_equal(hev_spec_set(s, "battery.power_max_discharge_kW", 0.2), HEV_OK);
+  hev_vehicle *v;
+  if (hev_vehicle_create(ctx, s, &v)) fail_msg("%s", hev_last_error(ctx));
+  hev_summary sum;
+  memset(&sum, 0, sizeof sum);
+  sum.struct_size = sizeof sum;
+  crawl k = {0, 0, 0};
+  if (hev_run(v, c, NULL, &sum, crawl_steps, &k)) fail_msg("%s", hev_vehicle_error(v));
+  assert_int_equal(k.bad, 0);
+  assert_true(k.slipping >= 5 && k.p0_charging >= 1);
+  assert_true(fabs(sum.audit_residual_rel) < 1e-9);
+  assert_true(sum.loss_clutch_kWh >= 0.0 && sum.loss_em_kWh > 0.0 && sum.fuel_g > 0.0);
+  hev_vehicle_destroy(v);
+  hev_spec_destroy(s);
+  hev_cycle_destroy(c);
+  hev_context_destroy(ctx);
+}
+
 /* At rest, a battery window that the idle column's charging levels (each a
  * quarter of what the machines on the ICE's shaft can absorb, kW) miss used
  * to stop the run with "no operating point": a pack of fifty times the
@@ -706,6 +759,7 @@ int main(void) {
     cmocka_unit_test(braking_at_the_bottom_of_the_window),
     cmocka_unit_test(audit_without_fuel),
     cmocka_unit_test(no_operating_point_names_the_window),
+    cmocka_unit_test(launch_at_a_crawl_charges_on_the_crank),
     cmocka_unit_test(narrow_windows_at_rest),
     cmocka_unit_test(heavy_braking_shared_with_the_brakes),
     cmocka_unit_test(charge_depleting_run),

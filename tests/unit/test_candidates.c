@@ -224,10 +224,62 @@ static void scalar_search_equals_full_evaluation(void **state) {
   search_equals_full_evaluation_in(1);
 }
 
+/* A slipping launch clutch at a crawl (parallel-full-suv, first gear at
+ * 0.1 km/h, 4.8 W at the wheels: wltc3b's step 12): the ICE runs at the
+ * launch speed, and of its crank power the gearbox input needs only
+ * P_need / slip_factor through the clutch. The crank machine (P0) takes
+ * the rest before P2 does, so a level whose ICE power P0 can absorb charges
+ * through P0, leaves P2 idle, and loses in the clutch only
+ * (1 - slip_factor) P_need / slip_factor, not (1 - slip_factor) P_ICE
+ * (P2 first: it would take the surplus as torque at the gearbox input's
+ * few rpm, a few watts, and leave the rest to the clutch). A level below
+ * the need (a deficit) keeps P2 first. Every level: the clutch passes torque one way (loss >= 0) and no more than the ICE and P0
+ * give the crank. */
+static void slipping_clutch_surplus_to_the_crank(void **state) {
+  (void)state;
+  fixture f;
+  static const char *const none[3] = {NULL};
+  open_preset(&f, "parallel-full-suv", none);
+  struct hev_vehicle *v = f.car;
+  const hev__powertrain *pt = &v->pt;
+  hev__demand d;
+  d.speed_mps = 0.1 / 3.6;
+  d.power_W = 4.777;
+  d.force_N = d.power_W / d.speed_mps;
+  int32_t n = hev__hybrid_columns(pt, &d, 0.5, 1.0, 1.0, v->hstep, v->cols);
+  int slipping = 0, surplus = 0, charged = 0;
+  for (int32_t c = 0; c < n; c++) {
+    const hev__column *col = &v->cols[c];
+    if (col->kind != HEV__COL_PARALLEL || !col->slip) continue;
+    slipping++;
+    double sf = col->slip_factor, p_need = v->hstep->p_gb_in_W[col->gear - 1];
+    assert_true(sf > 0.0 && sf < 0.05 && p_need > 0.0);
+    hev__op op;
+    for (int32_t l = 1; l < col->n_levels; l++) {
+      hev__hybrid_eval(pt, v->hstep, col, l, &op);
+      double p_ice = op.ice_power_W, crank = op.loss_clutch_W / (1.0 - sf);
+      assert_true(op.clutch_slip && op.loss_clutch_W >= 0.0 && crank <= p_ice * (1.0 + 1e-12));
+      if (!(p_ice * sf > p_need)) continue; /* a deficit: P2 first, as before */
+      surplus++;
+      assert_true(op.em_el_W[HEV_EM_P0] < 0.0); /* P0 charges */
+      if (op.em_mech_W[HEV_EM_P2] > -1e-6) { /* P0 took all of the surplus */
+        charged++;
+        if (fabs(crank - p_need / sf) > 1e-9 * p_ice)
+          fail_msg("level %d: P_ICE %.6g W, the clutch passes %.9g W of crank power, the demand needs %.9g W",
+                   (int)l, p_ice, crank, p_need / sf);
+      }
+    }
+  }
+  printf("  %d slipping column(s), %d levels with a surplus, %d of them all to P0\n", slipping, surplus, charged);
+  assert_true(slipping >= 1 && surplus >= 10 && charged >= 5);
+  close_preset(&f);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(search_equals_full_evaluation),
       cmocka_unit_test(scalar_search_equals_full_evaluation),
+      cmocka_unit_test(slipping_clutch_surplus_to_the_crank),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
