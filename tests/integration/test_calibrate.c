@@ -173,6 +173,7 @@ static void round_trip(void **state) {
   hev_run_options o = HEV_RUN_OPTIONS_INIT;
   o.trace = trace;
   o.trace_capacity = 1800;
+  o.charge_sustaining = 1;
   hev_summary before = {0};
   before.struct_size = sizeof before;
   assert_int_equal(hev_run(v, c, &o, &before, NULL, NULL), HEV_OK);
@@ -484,7 +485,9 @@ static void battery_fit_needs_a_battery(void **state) {
   hev_context_destroy(ctx);
 }
 
-/* simulate a hybrid -> fit its battery to the trace -> simulate: CO2 within 0.5 %. */
+/* simulate a hybrid -> fit its battery to the trace -> simulate: CO2 within
+ * 0.5 %. Both runs charge-sustaining: a run that does not balance the battery
+ * books the fitted battery's other charge balance as CO2. */
 static void battery_round_trip(void **state) {
   (void)state;
   hev_context *ctx;
@@ -500,6 +503,7 @@ static void battery_round_trip(void **state) {
   hev_run_options o = HEV_RUN_OPTIONS_INIT;
   o.trace = trace;
   o.trace_capacity = 1800;
+  o.charge_sustaining = 1;
   hev_summary before = {0};
   before.struct_size = sizeof before;
   assert_int_equal(hev_run(v, c, &o, &before, NULL, NULL), HEV_OK);
@@ -521,9 +525,12 @@ static void battery_round_trip(void **state) {
   if (hev_vehicle_create(ctx, spec, &v2)) fail_msg("%s", hev_last_error(ctx));
   hev_summary after = {0};
   after.struct_size = sizeof after;
-  assert_int_equal(hev_run(v2, c, NULL, &after, NULL, NULL), HEV_OK);
-  printf("  battery round trip: %.3f -> %.3f g/km (%+.3f %%), fit rms %.3g V\n", before.co2_g_per_km,
-         after.co2_g_per_km, 100.0 * (after.co2_g_per_km / before.co2_g_per_km - 1.0), r.rms_residual);
+  hev_run_options cs = HEV_RUN_OPTIONS_INIT;
+  cs.charge_sustaining = 1;
+  assert_int_equal(hev_run(v2, c, &cs, &after, NULL, NULL), HEV_OK);
+  printf("  battery round trip, charge-sustaining: %.3f -> %.3f g/km (%+.3f %%; delta SoC %+.5f, %+.5f), fit rms %.3g V\n",
+         before.co2_g_per_km, after.co2_g_per_km, 100.0 * (after.co2_g_per_km / before.co2_g_per_km - 1.0),
+         before.delta_soc, after.delta_soc, r.rms_residual);
   assert_true(fabs(after.co2_g_per_km / before.co2_g_per_km - 1.0) < 0.005);
   free(t), free(i), free(u), free(s), free(trace);
   hev_vehicle_destroy(v2);
