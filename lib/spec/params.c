@@ -315,14 +315,13 @@ int hev__spec_validate_components(const struct hev_spec *s, hev__err *err) {
                          "a conventional vehicle has no hybrid controller (ECMS, supervisor, ICE manager)",
                          "architecture is conventional", err))))
     return st;
+  /* the clutch's keys, and the gear-selection rule (it picks the gear of
+   * the ICE's path) */
   if (!hev__spec_ice_geared(s) &&
-      (st = unused_keys(s, HEV__K_CLUTCH_LAUNCH, 2, "the ICE never drives the wheels through a clutch and the gearbox",
-                        "architecture is series or power_split", err)))
-    return st;
-  /* the gear-selection rule picks the gear of the ICE's path */
-  if (!hev__spec_ice_geared(s) &&
-      (st = unused_keys(s, HEV__K_GEAR_SELECTION, 1, "the ICE never drives the wheels through the gearbox",
-                        "architecture is series or power_split", err)))
+      ((st = unused_keys(s, HEV__K_CLUTCH_LAUNCH, 2, "the ICE never drives the wheels through a clutch and the gearbox",
+                         "architecture is series or power_split", err)) ||
+       (st = unused_keys(s, HEV__K_GEAR_SELECTION, 1, "the ICE never drives the wheels through the gearbox",
+                         "architecture is series or power_split", err))))
     return st;
   for (int32_t pos = 0; pos < HEV_EM_COUNT; pos++) {
     if (!hev__spec_has_em(s, pos)) {

@@ -233,8 +233,8 @@ static void scalar_search_equals_full_evaluation(void **state) {
  * (1 - slip_factor) P_need / slip_factor, not (1 - slip_factor) P_ICE
  * (P2 first: it would take the surplus as torque at the gearbox input's
  * few rpm, a few watts, and leave the rest to the clutch). A level below
- * the need (a deficit) keeps P2 first. Every level: the clutch passes torque one way (loss >= 0) and no more than the ICE and P0
- * give the crank. */
+ * the need (a deficit) keeps P2 first. Every level: the clutch passes
+ * torque one way (loss >= 0), and the crank no more than the ICE gives. */
 static void slipping_clutch_surplus_to_the_crank(void **state) {
   (void)state;
   fixture f;
