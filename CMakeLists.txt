@@ -23,6 +23,9 @@ option(HEVSIM_LTO "Link-time optimisation of the shared library (GCC, optimised 
 set(HEVSIM_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 set(HEVSIM_WITH_AVX2 AUTO CACHE STRING "AVX2 candidate search, used when the processor has AVX2 (AUTO, ON, OFF)")
 set_property(CACHE HEVSIM_WITH_AVX2 PROPERTY STRINGS AUTO ON OFF)
+set(HEVSIM_WITH_AVX512 AUTO CACHE STRING
+    "AVX-512 candidate search (eight lanes), used on processors where it was measured faster (AUTO, ON, OFF)")
+set_property(CACHE HEVSIM_WITH_AVX512 PROPERTY STRINGS AUTO ON OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -162,7 +165,23 @@ endif()
 if(HEVSIM_WITH_AVX2 STREQUAL "ON" AND NOT HEVSIM_HAVE_AVX2)
   message(FATAL_ERROR "HEVSIM_WITH_AVX2=ON needs GCC or Clang on x86-64 with -mavx2")
 endif()
-message(STATUS "hevsim: AVX2 candidate search=${HEVSIM_HAVE_AVX2}")
+# The same search in eight AVX-512 lanes (lib/powertrain/column_avx512.c,
+# built with -mavx512f -mavx512vl -mavx512dq; -ffp-contract=off keeps FMA
+# out), beside the AVX2 unit: a vehicle uses it where the processor has
+# those and eight lanes were measured faster (hev__hybrid_lanes_available).
+set(HEVSIM_HAVE_AVX512 0)
+if(HEVSIM_HAVE_AVX2 AND NOT HEVSIM_WITH_AVX512 STREQUAL "OFF")
+  check_c_compiler_flag("-mavx2 -mavx512f -mavx512vl -mavx512dq" HEV_CC_HAS_MAVX512)
+  if(HEV_CC_HAS_MAVX512)
+    set(HEVSIM_HAVE_AVX512 1)
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/powertrain/column_avx512.c PROPERTIES COMPILE_OPTIONS
+                                "-mavx2;-mavx512f;-mavx512vl;-mavx512dq")
+  endif()
+endif()
+if(HEVSIM_WITH_AVX512 STREQUAL "ON" AND NOT HEVSIM_HAVE_AVX512)
+  message(FATAL_ERROR "HEVSIM_WITH_AVX512=ON needs the AVX2 unit and a compiler with -mavx512f -mavx512vl -mavx512dq")
+endif()
+message(STATUS "hevsim: AVX2 candidate search=${HEVSIM_HAVE_AVX2}, AVX-512=${HEVSIM_HAVE_AVX512}")
 # Block moves and clears of a few hundred bytes (an operating point, a
 # column, a memo's record: one of each or more a step) as SSE loops, not
 # `rep stos`/`rep movs`, whose start-up costs more than the move at these
@@ -197,7 +216,8 @@ function(hev_library_objects tgt)
     target_compile_options(${tgt} PRIVATE -g)
   endif()
   target_compile_definitions(${tgt} PRIVATE HEVSIM_HAVE_CVODE=${HEVSIM_HAVE_CVODE}
-                                            HEVSIM_HAVE_KLU=${HEVSIM_HAVE_KLU} HEVSIM_HAVE_AVX2=${HEVSIM_HAVE_AVX2})
+                                            HEVSIM_HAVE_KLU=${HEVSIM_HAVE_KLU} HEVSIM_HAVE_AVX2=${HEVSIM_HAVE_AVX2}
+                                            HEVSIM_HAVE_AVX512=${HEVSIM_HAVE_AVX512})
   target_link_libraries(${tgt} PRIVATE PkgConfig::JANSSON hev_dep_csv)
   if(HEVSIM_HAVE_OPENMP)
     target_link_libraries(${tgt} PRIVATE OpenMP::OpenMP_C)

@@ -185,7 +185,7 @@ static int sweep(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column *c
      * any other column one gear: the first of least cost wins a tie */
     int gear_varies = col->kind == HEV__COL_SERIES && col->n_tractions > 1;
 #if HEVSIM_HAVE_AVX2
-    if (pt->lanes == 4 && !gear_varies && col->n_levels > 1) { /* one candidate: the loop below */
+    if (pt->lanes >= 4 && !gear_varies && col->n_levels > 1) { /* one candidate: the loop below */
       hev__column_pick cp;
       hev__optimise_pick_avx2(ws, col->n_levels, &rule, &cp);
       st->feasible += cp.n_feasible;

@@ -2,16 +2,17 @@
  * candidates HEV__LANES at a time, from the same kernel as the scalar
  * evaluation (column_kernel.h), so every lane has the bits
  * hev__hybrid_eval gives. Included by the translation unit of an
- * instruction set (column_avx2.c) after its lanes header, with
- * LANE_ENTRY(name) naming its entry points; hybrid.c calls them only when
- * the processor has that instruction set. Pure, allocates nothing.
+ * instruction set (column_avx2.c: 4 lanes, column_avx512.c: 8) after its
+ * lanes header, with LANE_ENTRY(name) naming its entry points; hybrid.c
+ * calls them only when the processor has that instruction set. The
+ * replay of a memo's records, whose blocks are of four, is built for four
+ * lanes only. Pure, allocates nothing.
  * SPDX-License-Identifier: BSD-3-Clause */
 #include <string.h>
 
 #include "powertrain/powertrain.h"
 
 _Static_assert(HEV__LEVEL_BLOCK % HEV__LANES == 0, "the arrays hold whole blocks of lanes");
-_Static_assert(HEV__LANES == 4, "a memo's record is in blocks of four (hev__cand_block)");
 
 #define HK_LANES HEV__LANES
 #include "powertrain/column_kernel.h"
@@ -45,15 +46,16 @@ HOT void plan_v(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev
     parallel_plan_v(pt, hs, c, sh, c->p_max * level / n_power_1, hev__false(), hev__splat(1.0), pl, r);
     break;
   case HEV__COL_OVERRUN: {
-    double p_ice[LANES], absorb[LANES];
-    int32_t cut[LANES];
-    for (int k = 0; k < LANES; k++) {
-      int32_t lk = c->fuel_cut_ok ? (l + k) / 2 : l + k;
-      cut[k] = c->fuel_cut_ok && (l + k) % 2;
-      p_ice[k] = cut[k] ? c->p_drag : 0.0;
-      absorb[k] = 1.0 - (double)lk / (double)(HEV__HYBRID_REGEN_LEVELS - 1);
-    }
-    parallel_plan_v(pt, hs, c, sh, hev__load(p_ice), hev__mask(cut), hev__load(absorb), pl, r);
+    /* level l + k: regeneration level lk, fuel cut (odd levels) or idle
+     * (even) when the fuel can be cut, else level lk = l + k idling; l is
+     * a multiple of LANES (even), so with the cut lk = l / 2 + k / 2 */
+    static const double half_k[8] = {0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0};
+    static const int32_t odd_k[8] = {0, 1, 0, 1, 0, 1, 0, 1};
+    _Static_assert(LANES <= 8, "the constants above cover every lane");
+    hev__vd lk = c->fuel_cut_ok ? hev__splat((double)(l / 2)) + hev__load(half_k) : level;
+    hev__vm cut = c->fuel_cut_ok ? hev__mask(odd_k) : hev__false();
+    hev__vd absorb = 1.0 - lk / (double)(HEV__HYBRID_REGEN_LEVELS - 1);
+    parallel_plan_v(pt, hs, c, sh, hev__sel(cut, hev__splat(c->p_drag), hev__splat(0.0)), cut, absorb, pl, r);
     break;
   }
   default: {
@@ -205,7 +207,7 @@ HOT int split_floor_out(const split_floor *f, int32_t l) {
   hev__vd p = f->base - f->a * T;
   hev__vd mag = f->mag0 + hev__abs(f->k_pla * T) + hev__abs(f->ring_k * T) + hev__abs(f->a * T);
   hev__vd tol = 1e-12 * (hev__abs(fuel) + f->s * mag) + f->slack;
-  return hev__mask_bits(hev__gt((fuel + f->s * p) - f->cost, tol)) == 0xF; /* NaN: kept */
+  return hev__mask_bits(hev__gt((fuel + f->s * p) - f->cost, tol)) == (1 << LANES) - 1; /* NaN: kept */
 }
 
 /* A planned column (n >= 2 candidates) stage by stage: the plans, each
@@ -309,6 +311,7 @@ int LANE_ENTRY(hev__hybrid_eval_column)(const hev__powertrain *pt, const hev__hy
   return 0; /* one candidate, or at rest: the scalar code */
 }
 
+#if HEV__LANES == 4 /* a memo's record is in blocks of four (hev__cand_block) */
 /* hev__hybrid_replay_column in lanes: the record's blocks of four (it
  * holds whole blocks: the lanes past the column's end are never read), the
  * battery as in planned_v. A block with no lane feasible before the
@@ -350,3 +353,4 @@ int LANE_ENTRY(hev__hybrid_replay_column)(const hev__powertrain *pt, const hev__
   }
   return 1 + hev__any(any);
 }
+#endif

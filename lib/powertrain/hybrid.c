@@ -23,6 +23,10 @@
 
 #include "core/hull.h"
 
+#if HEVSIM_HAVE_AVX512
+#include <cpuid.h>
+#endif
+
 #define TOL 1e-9
 
 int32_t hev__hybrid_max_levels(const hev__powertrain *pt) {
@@ -278,11 +282,11 @@ static int32_t traction_parts(const hev__powertrain *pt, hev__hybrid_step *hs, i
  * its power and the generators' eq. 1 and limits (series). A row per ICE
  * speed (hev__powertrain.grid) holds the ICE's part of the column (ice_at)
  * and points into tables of the column's levels and the lanes past its end
- * (at most 3; a series column's level k is candidate k * n_tractions +
+ * (at most 7; a series column's level k is candidate k * n_tractions +
  * gear). Memory: the rows of both modes, then each mode's tables, array
  * after array (series: fuel, p_ice, gen_el[0], gen_el[1], mech and hull in
  * int32, gen_out; split: fuel, t_ice, hull in int32). */
-static int32_t grid_stride(const hev__powertrain *pt) { return (pt->n_ice_power + 3 + 3) / 4 * 4; }
+static int32_t grid_stride(const hev__powertrain *pt) { return (pt->n_ice_power + 7 + 7) / 8 * 8; }
 
 static int grid_has(const hev__powertrain *pt, int32_t split) {
   return pt->hybrid && hev__layout_has_mode(&pt->layout, split ? HEV__PM_SPLIT : HEV__PM_SERIES);
@@ -809,19 +813,59 @@ int hev__hybrid_column_beyond(const hev__powertrain *pt, hev__hybrid_step *hs, c
   }
 }
 
-int32_t hev__hybrid_lanes_available(void) {
+int hev__hybrid_lanes_supported(int32_t lanes) {
+  switch (lanes) {
+  case 1: return 1;
 #if HEVSIM_HAVE_AVX2
-  if (__builtin_cpu_supports("avx2")) return 4;
+  case 4: return __builtin_cpu_supports("avx2");
 #endif
+#if HEVSIM_HAVE_AVX512
+  case 8:
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("avx512f") &&
+           __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq");
+#endif
+  default: return 0;
+  }
+}
+
+/* Eight lanes only where they were measured faster than four: AMD's
+ * family 1Ah (Zen 5), whose 512-bit units are full width. On family 19h
+ * (Zen 4) a 512-bit operation takes two 256-bit halves and eight lanes
+ * were slower; other processors with AVX-512 were not measured, and some
+ * lower their clock for it (docs/performance.md). */
+static int wide_lanes_pay(void) {
+#if HEVSIM_HAVE_AVX512
+  unsigned eax, ebx, ecx, edx;
+  if (!__get_cpuid(0, &eax, &ebx, &ecx, &edx)) return 0;
+  int amd = ebx == 0x68747541u && edx == 0x69746e65u && ecx == 0x444d4163u; /* "AuthenticAMD" */
+  if (!amd || !__get_cpuid(1, &eax, &ebx, &ecx, &edx)) return 0;
+  unsigned family = (eax >> 8) & 0xFu;
+  if (family == 0xFu) family += (eax >> 20) & 0xFFu;
+  return family >= 0x1Au;
+#else
+  return 0;
+#endif
+}
+
+int32_t hev__hybrid_lanes_available(void) {
+  if (hev__hybrid_lanes_supported(8) && wide_lanes_pay()) return 8;
+  if (hev__hybrid_lanes_supported(4)) return 4;
   return 1;
 }
 
 size_t hev__hybrid_lane_bytes(const hev__powertrain *pt) {
+  size_t bytes = 0;
 #if HEVSIM_HAVE_AVX2
-  if (pt->lanes == 4) return hev__hybrid_lane_bytes_avx2(pt);
+  if (pt->lanes > 1 && hev__hybrid_lanes_supported(4)) bytes = hev__hybrid_lane_bytes_avx2(pt);
+#endif
+#if HEVSIM_HAVE_AVX512
+  if (pt->lanes > 1 && hev__hybrid_lanes_supported(8)) {
+    size_t b8 = hev__hybrid_lane_bytes_avx512(pt);
+    if (b8 > bytes) bytes = b8;
+  }
 #endif
   (void)pt;
-  return 0;
+  return bytes;
 }
 
 /* The scalar search: one loop per kind, so that each is compiled with its
@@ -850,6 +894,12 @@ int hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *h
     for (int32_t l = 0; l < n; l++) out->feasible[l] = out->preferred[l] = out->mech[l] = 0;
     return 0;
   }
+#if HEVSIM_HAVE_AVX512
+  if (pt->lanes == 8 && out->lanes) {
+    int lanes = hev__hybrid_eval_column_avx512(pt, hs, c, bound, out);
+    if (lanes) return lanes - 1;
+  }
+#endif
 #if HEVSIM_HAVE_AVX2
   int lanes = pt->lanes == 4 && out->lanes ? hev__hybrid_eval_column_avx2(pt, hs, c, bound, out) : 0;
   if (lanes) return lanes - 1;
@@ -909,7 +959,7 @@ void hev__hybrid_replay_level(const hev__powertrain *pt, const hev__hybrid_step 
 int hev__hybrid_replay_column(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
                               const hev__cand_record *rec, const hev__cost_bound *bound, const hev__cand_soa *out) {
 #if HEVSIM_HAVE_AVX2
-  int lanes = pt->lanes == 4 ? hev__hybrid_replay_column_avx2(pt, hs, c, rec, bound, out) : 0;
+  int lanes = pt->lanes >= 4 ? hev__hybrid_replay_column_avx2(pt, hs, c, rec, bound, out) : 0;
   if (lanes) return lanes - 1;
 #endif
   int any = 0;

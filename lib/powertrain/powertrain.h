@@ -55,7 +55,7 @@ typedef struct hev__powertrain {
   hev__availability avail[HEV__PM_COUNT]; /* hev__layout_availability of each mode, once per vehicle */
   int32_t n_ice_power;       /* ICE power levels per speed (0 .. full load), candidate grid */
   int32_t n_ice_speed;       /* ICE speeds for series and split modes (idle .. rated) */
-  int32_t lanes;             /* candidates the search costs at a time: 1, or 4 (hev__hybrid_lanes_available) */
+  int32_t lanes;             /* candidates the search costs at a time: 1, 4 or 8 (hev__hybrid_lanes_available) */
   /* The series and split columns' ICE speeds (idle .. rated) and levels
    * are the same at every step, and so is what their candidates owe to the
    * ICE (and a series column's to its generators) alone: a row per ICE
@@ -307,12 +307,19 @@ int32_t hev__hybrid_max_columns(const hev__powertrain *pt);
 int32_t hev__hybrid_max_levels(const hev__powertrain *pt);
 /* Most machine nodes one step can have (hev__hybrid_step.cap_nodes). */
 int32_t hev__hybrid_max_nodes(const hev__powertrain *pt);
-/* Candidates the search costs at a time on this processor: 4 where the
- * library has its AVX2 unit and the processor AVX2, else 1 (the value for
- * hev__powertrain.lanes). */
+/* 1 if the search can cost `lanes` (1, 4 or 8) candidates at a time on
+ * this processor: 4 where the library has its AVX2 unit and the processor
+ * AVX2, 8 where it has its AVX-512 unit and the processor AVX-512 F, VL and
+ * DQ besides. */
+int hev__hybrid_lanes_supported(int32_t lanes);
+/* The lanes a vehicle's search uses on this processor (the value for
+ * hev__powertrain.lanes): 8 where supported and measured faster than 4
+ * (docs/performance.md: processors whose 512-bit units are full width), else
+ * 4 where supported, else 1. Every width gives the same bits. */
 int32_t hev__hybrid_lanes_available(void);
 /* Bytes of the workspace hev__hybrid_eval_column needs besides the arrays
- * (hev__cand_soa.lanes; 0: none), for pt->lanes. */
+ * (hev__cand_soa.lanes; 0: none) for every width the processor supports
+ * (a test may set pt->lanes to any of them); 0 if pt->lanes is 1. */
 size_t hev__hybrid_lane_bytes(const hev__powertrain *pt);
 /* A cost the search's choice is known to be at most (a candidate of the
  * first pass has it): an evaluation or a replay may leave out, as
@@ -333,6 +340,11 @@ typedef struct hev__cost_bound {
 size_t hev__hybrid_lane_bytes_avx2(const hev__powertrain *pt);
 int hev__hybrid_eval_column_avx2(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
                                  const hev__cost_bound *bound, const hev__cand_soa *out);
+/* column_avx512.c: the same in eight lanes (a memo's records are replayed
+ * in four: hev__hybrid_replay_column_avx2). */
+size_t hev__hybrid_lane_bytes_avx512(const hev__powertrain *pt);
+int hev__hybrid_eval_column_avx512(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
+                                   const hev__cost_bound *bound, const hev__cand_soa *out);
 /* Column c's candidates from its record (the same column of the same
  * demand, an earlier run) and the battery's answer at this step's state:
  * the numbers hev__hybrid_eval_column gives (the same code for the

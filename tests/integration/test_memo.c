@@ -350,7 +350,7 @@ static void bounded_evaluation_leaves_out_only_dearer(void **state) {
     }
     assert_int_equal(hev_vehicle_create(ctx, s, &v), HEV_OK);
     const hev__powertrain *pt = &v->pt;
-    if (pt->lanes != 4) { /* the bound is the lanes' */
+    if (pt->lanes < 4) { /* the bound is the lanes' */
       hev_vehicle_destroy(v);
       hev_spec_destroy(s);
       continue;
@@ -405,7 +405,7 @@ static void bounded_evaluation_leaves_out_only_dearer(void **state) {
     hev_vehicle_destroy(v);
     hev_spec_destroy(s);
   }
-  if (hev__hybrid_lanes_available() == 4) assert_true(kept > 10000 && left_out > 10000);
+  if (hev__hybrid_lanes_available() >= 4) assert_true(kept > 10000 && left_out > 10000);
   printf("bounded evaluation: %ld candidates at most the bound kept, %ld above it left out\n", kept, left_out);
   hev_context_destroy(ctx);
 }

@@ -8,8 +8,8 @@
  * machines' and the battery's limits. And the search must choose what a
  * brute-force scan over the fully evaluated candidates chooses
  * (hev__optimise, the array form), with the bound of a run whose feasible
- * counts nobody reads (hev__cost_bound) and without. Both searches: in the processor's lanes
- * (AVX2 where built and present) and scalar. */
+ * counts nobody reads (hev__cost_bound) and without. Every search: scalar,
+ * and in four (AVX2) and eight (AVX-512) lanes where built and supported. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -140,15 +140,15 @@ static int32_t check_demand(fixture *f, double v_kmh, double p_kW, double soc, i
   return n;
 }
 
-/* lanes: the search's lanes (the processor's, hev__hybrid_lanes_available,
- * or 1: the scalar search every build has). */
+/* lanes: the search's lanes (1: the scalar search every build has; 4 and
+ * 8: AVX2 and AVX-512, where built and supported). */
 static void search_equals_full_evaluation_in(int32_t lanes) {
   long floored = 0;
   for (size_t p = 0; p < sizeof presets / sizeof presets[0]; p++) {
     fixture f;
     open_preset(&f, presets[p].preset, presets[p].set);
     struct hev_vehicle *v = f.car;
-    if (lanes == 1) v->pt.lanes = 1;
+    if (v->pt.lanes > 1) v->pt.lanes = lanes; /* its workspace serves every supported width */
     assert_int_equal(v->pt.lanes, lanes);
     long checked = 0, dead = 0;
     int chose = 0;
@@ -219,6 +219,18 @@ static void search_equals_full_evaluation(void **state) {
   search_equals_full_evaluation_in(hev__hybrid_lanes_available());
 }
 
+static void search_equals_full_evaluation_in_4_lanes(void **state) {
+  (void)state;
+  if (!hev__hybrid_lanes_supported(4) || hev__hybrid_lanes_available() == 4) skip(); /* none, or the test above */
+  search_equals_full_evaluation_in(4);
+}
+
+static void search_equals_full_evaluation_in_8_lanes(void **state) {
+  (void)state;
+  if (!hev__hybrid_lanes_supported(8) || hev__hybrid_lanes_available() == 8) skip();
+  search_equals_full_evaluation_in(8);
+}
+
 static void scalar_search_equals_full_evaluation(void **state) {
   (void)state;
   search_equals_full_evaluation_in(1);
@@ -278,6 +290,8 @@ static void slipping_clutch_surplus_to_the_crank(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(search_equals_full_evaluation),
+      cmocka_unit_test(search_equals_full_evaluation_in_4_lanes),
+      cmocka_unit_test(search_equals_full_evaluation_in_8_lanes),
       cmocka_unit_test(scalar_search_equals_full_evaluation),
       cmocka_unit_test(slipping_clutch_surplus_to_the_crank),
   };
