@@ -33,9 +33,9 @@ static int gear_op(const hev__powertrain *pt, const hev__demand *d, int32_t g, h
   double p_gb_in = hev__engine_side_power(p_fd_in, pt->gb.efficiency);
   if (p_w >= 0.0) {
     /* Only first gear may run below the shift speed: with a slipping clutch. */
-    if (g > 0 && w_in < pt->shift_min_radps) return 0;
-    int slip = g == 0 && w_in < pt->launch_radps;
-    double w_ice = slip ? pt->launch_radps : w_in;
+    if (!hev__gear_in_window(pt, g, w_in)) return 0;
+    int slip = hev__gear_slips(pt, g, w_in);
+    double w_ice = hev__gear_ice_speed(pt, g, w_in);
     double t_clutch = p_gb_in / w_in;
     double t_ice = t_clutch + pt->aux_power_W / w_ice;
     double t_max = hev__ice_max_torque(ice, w_ice);
@@ -99,9 +99,8 @@ int hev__limit_op(const hev__powertrain *pt, const hev__demand *d, hev__op *op) 
   int found = 0;
   for (int32_t g = 0; g < pt->gb.n_gears; g++) {
     double w_in = w_wheel * pt->fd.ratio * pt->gb.ratio[g];
-    if (w_in > ice->max_speed_radps || (g > 0 && w_in < pt->shift_min_radps)) continue;
-    int slip = g == 0 && w_in < pt->launch_radps;
-    double w_ice = slip ? pt->launch_radps : w_in;
+    if (!hev__gear_in_window(pt, g, w_in)) continue;
+    double w_ice = hev__gear_ice_speed(pt, g, w_in);
     double t_max = hev__ice_max_torque(ice, w_ice);
     double t_clutch = t_max - pt->aux_power_W / w_ice;
     if (t_clutch < 0.0) t_clutch = 0.0;
@@ -114,7 +113,7 @@ int hev__limit_op(const hev__powertrain *pt, const hev__demand *d, hev__op *op) 
     op->admitted = 1;
     op->ice_on = 1;
     op->gear = g + 1;
-    op->clutch_slip = slip;
+    op->clutch_slip = hev__gear_slips(pt, g, w_in);
     op->ice_speed_radps = w_ice;
     op->ice_torque_Nm = t_clutch + pt->aux_power_W / w_ice;
     op->ice_power_W = op->ice_torque_Nm * w_ice;

@@ -41,8 +41,8 @@ static int32_t rule_gear(const hev__powertrain *pt, double w_fd, double p_gb_in_
    * the highest admissible one, one look-up of the full-load curve) */
   for (int32_t g = pt->gb.n_gears - 1; g >= 0; g--) {
     double w_in = w_fd * pt->gb.ratio[g];
-    if (w_in > ice->max_speed_radps || (g > 0 && w_in < pt->shift_min_radps)) continue;
-    double w_ice = g == 0 && w_in < pt->launch_radps ? pt->launch_radps : w_in; /* the launch clutch slips */
+    if (!hev__gear_in_window(pt, g, w_in)) continue;
+    double w_ice = hev__gear_ice_speed(pt, g, w_in);
     if (!machines_turn(pt, w_in, w_ice)) continue;
     if (braking) {
       if (w_in >= pt->cutoff_radps) return g;

@@ -545,16 +545,15 @@ int32_t hev__hybrid_columns_at(const hev__powertrain *pt, const hev__demand *d, 
       if (!moving) continue;
       for (int32_t g = hs->gear_lo; g <= hs->gear_hi; g++) {
         double w_in = hs->w_fd * pt->gb.ratio[g];
-        if (w_in > ice->max_speed_radps) continue;
-        if (g > 0 && w_in < pt->shift_min_radps) continue;
+        if (!hev__gear_in_window(pt, g, w_in)) continue;
         /* braking: overrun, unless nothing of that was feasible (then the
          * ICE's power grid as in traction, the brakes taking the rest) */
         int traction = d->power_W >= 0.0 || hs->braking_ice_power;
         hev__column *c = column(cols, &n, traction ? HEV__COL_PARALLEL : HEV__COL_OVERRUN, mode);
         c->gear = g + 1;
         c->w_in = w_in;
-        c->slip = g == 0 && w_in < pt->launch_radps;
-        c->w_ice = c->slip ? pt->launch_radps : w_in;
+        c->slip = hev__gear_slips(pt, g, w_in);
+        c->w_ice = hev__gear_ice_speed(pt, g, w_in);
         if (traction) {
           c->n_levels = pt->n_ice_power;
         } else {

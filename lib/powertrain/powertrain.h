@@ -123,11 +123,28 @@ int32_t hev__candidates(const hev__powertrain *pt, const hev__demand *d, hev__op
  * delivered). Always returns 1. */
 int hev__limit_op(const hev__powertrain *pt, const hev__demand *d, hev__op *op);
 
+/* Gear g (0-based) with the gearbox input at w_in is within the ICE's
+ * speed window while driving in gear: at most ice.max_speed_rpm and, from
+ * second gear on, at least the shift speed (first gear runs slower with its
+ * launch clutch slipping). A NaN speed is not refused here. */
+static inline int hev__gear_in_window(const hev__powertrain *pt, int32_t g, double w_in) {
+  return !(w_in > pt->ice.max_speed_radps || (g > 0 && w_in < pt->shift_min_radps));
+}
+/* The launch clutch slips in gear g at w_in: first gear below the launch
+ * speed, at which the ICE then runs (hev__gear_ice_speed). */
+static inline int hev__gear_slips(const hev__powertrain *pt, int32_t g, double w_in) {
+  return g == 0 && w_in < pt->launch_radps;
+}
+static inline double hev__gear_ice_speed(const hev__powertrain *pt, int32_t g, double w_in) {
+  return hev__gear_slips(pt, g, w_in) ? pt->launch_radps : w_in;
+}
+
 /* The gears (0-based, *first .. *last) whose candidates a moving step lays
  * out for gearbox-input power p_gb_in_W at final-drive input speed w_fd:
  * every gear, or with gear_rule the one the gear-selection rule picks from
  * the demand alone (docs/model/driveline.md). Admissibility (the ICE's
- * speed window) is the caller's check, as without the rule. */
+ * speed window, hev__gear_in_window) is the caller's check, as without the
+ * rule. */
 void hev__gear_span(const hev__powertrain *pt, double w_fd, double p_gb_in_W, int32_t *first, int32_t *last);
 
 /* ------------------------------------------------------------ hybrids
