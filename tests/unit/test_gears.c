@@ -116,6 +116,43 @@ static void the_rule_by_hand(void **state) {
   close_vehicle(&f);
 }
 
+/* No gear can, and the alternator's load is more than the ICE gives in any
+ * gear: the clutch passes nothing in every one (its torque taken as 0, as
+ * hev__limit_op takes it), so every gear gives the same 0 W and the tie
+ * goes to the lower gear, first. The full-load curve falls from 100 N*m at
+ * 3000 rpm to 10 at 6000 (at most 31.5 kW, at 3167 rpm); at 15 m/s the
+ * gearbox input turns at 600, 400, 300, 200, 150 rad/s (5730, 3820, 2865,
+ * 1910, 1432 rpm), where the ICE gives at most 10.9, 30.2, 30.0, 20.0,
+ * 15.0 kW against an alternator's 40 kW. Without the clutch's floor the
+ * most power would be second gear's -9.8 kW. A vehicle file cannot ask for
+ * that load (the ICE must carry it at idle: test_spec), so it is set on the
+ * powertrain here: the rule's last resort, alone. */
+static void no_gear_covers_the_alternator(void **state) {
+  (void)state;
+  static const char *const falling[] = {"ice.full_load.speed_rpm=[500, 3000, 6000, 7000]",
+                                        "ice.full_load.torque_Nm=[100, 100, 10, 10]", "ice.rated_speed_rpm=3167",
+                                        "ice.rated_power_kW=31.5", NULL};
+  fixture f;
+  hev_spec *spec = NULL;
+  assert_int_equal(hev_context_create(NULL, &f.ctx), HEV_OK);
+  assert_int_equal(hev_spec_from_preset(f.ctx, "conventional-hatchback", &spec), HEV_OK);
+  for (int i = 0; hand[i]; i++) set_key(spec, hand[i]);
+  for (int i = 0; falling[i]; i++) set_key(spec, falling[i]);
+  set_key(spec, "gearbox.selection=rule");
+  if (hev_vehicle_create(f.ctx, spec, &f.car)) fail_msg("%s", hev_last_error(f.ctx));
+  hev_spec_destroy(spec);
+  assert_int_equal(rule(&f, 15.0, 50e3), 1); /* without the load: second gear's 30.2 kW is the most */
+  f.car->pt.aux_power_W = 40e3;
+  assert_int_equal(rule(&f, 15.0, 50e3), 0);
+  /* and the limit point agrees: first gear, nothing through the clutch */
+  hev__demand d = {15.0, 50e3 / 15.0, 50e3};
+  hev__op op;
+  assert_int_equal(hev__limit_op(&f.car->pt, &d, &op), 1);
+  assert_int_equal(op.gear, 1);
+  assert_true(op.wheel_power_W == 0.0);
+  close_vehicle(&f);
+}
+
 /* A gear that spins a machine beyond its speed limit is not the rule's:
  * parallel-full-suv with its P2 machine limited to 4500 rpm against the
  * preset's, from a crawl to 150 km/h at three demands (the highest needs a
@@ -204,6 +241,7 @@ static void one_gear_a_step(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(the_rule_by_hand),
+      cmocka_unit_test(no_gear_covers_the_alternator),
       cmocka_unit_test(machines_within_their_speed),
       cmocka_unit_test(candidates_keep_every_gear),
       cmocka_unit_test(one_gear_a_step),
