@@ -485,6 +485,10 @@ void hev__em_torque_range(const hev__em *em, double w_radps, double *T_lo_Nm, do
   if (T_hi_Nm) *T_hi_Nm = hi;
 }
 
+int hev__em_turns(const hev__em *em, double w_radps) {
+  return isfinite(w_radps) && fabs(w_radps) <= speed_limit(em);
+}
+
 int hev__em_feasible(const hev__em *em, double w_radps, double T_Nm) {
   if (!(isfinite(w_radps) && isfinite(T_Nm))) return 0;
   double lo, hi, tol = FEAS_TOL * em->max_torque_Nm;

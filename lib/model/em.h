@@ -101,6 +101,10 @@ double hev__em_electric_power(const hev__em *em, double w_radps, double T_Nm);
  * at w (for w < 0 the limits apply to -T, as for the efficiency); a
  * relative tolerance of 1e-9 (of max speed, of max torque) is allowed. */
 int hev__em_feasible(const hev__em *em, double w_radps, double T_Nm);
+/* hev__em_feasible at zero torque, which every torque range holds (the
+ * motoring limit >= 0 >= the generating limit): w finite and within the
+ * speed limit. For a machine that turns without carrying torque. */
+int hev__em_turns(const hev__em *em, double w_radps);
 /* Added: the signed torque range [*T_lo, *T_hi] at signed speed w, i.e.
  * [generating limit, motoring limit] for w >= 0 and [-motoring limit,
  * -generating limit] for w < 0; both 0 beyond max speed or for NaN. */

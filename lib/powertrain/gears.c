@@ -17,7 +17,7 @@ static int machines_turn(const hev__powertrain *pt, double w_in, double w_ice) {
   for (int k = 0; k < 3; k++) {
     const hev__em *em = &pt->em[pos[k]];
     double w = (pos[k] == HEV_EM_P2 ? w_in : w_ice) * em->reduction;
-    if (pt->has_em[pos[k]] && !hev__em_feasible(em, w, 0.0)) return 0; /* zero torque: its speed limit only */
+    if (pt->has_em[pos[k]] && !hev__em_turns(em, w)) return 0; /* zero torque: its speed limit only */
   }
   return 1;
 }

@@ -127,7 +127,7 @@ static void spin_nodes(const hev__powertrain *pt, const hev__hybrid_step *hs, co
                                    : 0.0;
     c->spin_pos[c->n_spin] = p;
     c->spin_speed[c->n_spin] = wm;
-    c->spin_ok[c->n_spin] = hev__em_feasible(&pt->em[p], wm, 0.0);
+    c->spin_ok[c->n_spin] = hev__em_turns(&pt->em[p], wm);
     c->n_spin++;
   }
 }

@@ -155,6 +155,13 @@ static void test_full_load_vectors(void **state) {
   /* The maximum speed is feasible, beyond it nothing is. */
   assert_true(hev__em_feasible(&em, 10000.0 * RPM, 150.0 / PI));
   assert_false(hev__em_feasible(&em, 10001.0 * RPM, 0.0));
+  /* Turning without torque: the same answer as feasible at 0 N*m, speed by speed, either way round */
+  for (double rpm = -10050.0; rpm <= 10050.0; rpm += 0.5)
+    assert_int_equal(hev__em_turns(&em, rpm * RPM), hev__em_feasible(&em, rpm * RPM, 0.0));
+  assert_true(hev__em_turns(&em, 10000.0 * RPM * (1.0 + 0.9e-9)));
+  assert_false(hev__em_turns(&em, 10001.0 * RPM));
+  assert_false(hev__em_turns(&em, NAN));
+  assert_false(hev__em_turns(&em, -INFINITY));
   assert_double_near(hev__em_max_motor_torque(&em, 10001.0 * RPM), 0.0, 0.0);
   assert_double_near(hev__em_max_generator_torque(&em, -10001.0 * RPM), 0.0, 0.0);
   release(&em);
