@@ -94,14 +94,23 @@ void hev__memo_keep(hev__memo *m, hev__memo_step *s, int32_t col, int32_t n_leve
 }
 
 const hev__op_record *hev__memo_chosen(const hev__memo_step *s, int32_t col, int32_t level) {
-  if (!s || !s->chosen || s->chosen_col != col || s->chosen_level != level) return NULL;
-  return s->chosen;
+  if (!s) return NULL;
+  for (int k = 0; k < HEV__MEMO_CHOSEN; k++)
+    if (s->chosen[k] && s->chosen_col[k] == col && s->chosen_level[k] == level) return s->chosen[k];
+  return NULL;
 }
 
 hev__op_record *hev__memo_choose(hev__memo *m, hev__memo_step *s, int32_t col, int32_t level) {
   if (!s || col < 0 || col >= s->n_cols) return NULL;
-  if (!s->chosen && !(s->chosen = take(m, sizeof *s->chosen))) return NULL;
-  s->chosen_col = col;
-  s->chosen_level = level;
-  return s->chosen;
+  /* the place after the latest (the older record, or a free one), else any
+   * that has room */
+  int k = s->chosen[s->latest] ? (s->latest + 1) % HEV__MEMO_CHOSEN : s->latest;
+  if (!s->chosen[k] && !(s->chosen[k] = take(m, sizeof *s->chosen[k]))) {
+    k = s->latest; /* the pool is full: the latest's place, if it has one */
+    if (!s->chosen[k]) return NULL;
+  }
+  s->chosen_col[k] = col;
+  s->chosen_level[k] = level;
+  s->latest = k;
+  return s->chosen[k];
 }

@@ -5,9 +5,11 @@
  * cold-start factor) and on the controller's admission. The rest, the
  * powertrain's answer to the step's demand, is recorded by the run that
  * first costs a column and replayed by the next ones (hev__cand_record):
- * the same numbers, without the power distribution and the maps; so is the
- * step's chosen candidate (hev__op_record), whose full evaluation a later
- * run that chooses it again replays. Keyed by
+ * the same numbers, without the power distribution and the maps; so are the
+ * step's last two chosen candidates (hev__op_record), whose full evaluation
+ * a later run that chooses one of them again replays (a search's runs
+ * alternate between the two sides of the balance, and a step's choice
+ * with them). Keyed by
  * the step of the cycle and checked against its demand, so a step whose
  * demand differs (a deficit step's trials) is costed in full.
  * Made once per vehicle, by its first charge-sustaining run (again for a
@@ -22,15 +24,19 @@
 #include "core/core.h"
 #include "powertrain/powertrain.h"
 
+/* Chosen candidates a step keeps. */
+#define HEV__MEMO_CHOSEN 2
+
 /* One step of the cycle: its demand (the key) and a record per column. */
 typedef struct hev__memo_step {
   double key[4];          /* speed, force, power (bits), the DC/DC's HV power */
   int32_t n_cols;         /* 0: not reached yet */
   hev__cand_record *cols; /* n_cols, from the pool (NULL: no room) */
-  /* the candidate the last run to keep one chose, and its record (from the
-   * pool; NULL: none yet, or no room) */
-  int32_t chosen_col, chosen_level;
-  hev__op_record *chosen;
+  /* the candidates the last two runs to keep one chose, [latest] the last
+   * one's, and their records (from the pool; NULL: none yet, or no room) */
+  int32_t chosen_col[HEV__MEMO_CHOSEN], chosen_level[HEV__MEMO_CHOSEN];
+  hev__op_record *chosen[HEV__MEMO_CHOSEN];
+  int32_t latest;
 } hev__memo_step;
 
 typedef struct hev__memo {
@@ -62,12 +68,12 @@ int hev__memo_seen(const hev__memo *m, int32_t k, const hev__demand *d);
 void hev__memo_keep(hev__memo *m, hev__memo_step *s, int32_t col, int32_t n_levels, int dead,
                     const hev__cand_soa *ws);
 
-/* Step s's record of candidate `level` of column col, if it is the one kept
- * there last; else NULL. */
+/* Step s's record of candidate `level` of column col, if it is one of those
+ * kept there; else NULL. */
 const hev__op_record *hev__memo_chosen(const hev__memo_step *s, int32_t col, int32_t level);
 /* Room for the record of step s's chosen candidate (col, level), to be
- * filled by hev__hybrid_eval_kept; it replaces the one kept before. NULL
- * if there is no room. */
+ * filled by hev__hybrid_eval_kept; it becomes the latest, in a free place
+ * or the older one's. NULL if there is no room at all. */
 hev__op_record *hev__memo_choose(hev__memo *m, hev__memo_step *s, int32_t col, int32_t level);
 
 #endif /* HEV_CONTROL_MEMO_H */

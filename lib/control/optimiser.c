@@ -91,15 +91,17 @@ static int first_pass_bound(const hev__pick_rule *rule, int32_t feasible, int32_
 static int seed_bound(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols,
                       const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
                       const hev__memo_step *ms, hev__cost_bound *bound) {
-  if (!(s_per_lhv >= 0.0) || !ms->chosen) return 0;
-  const hev__column *col = &cols[ms->chosen_col];
-  const hev__cand_record *rec = &ms->cols[ms->chosen_col];
-  if (rec->n_levels != col->n_levels || rec->dead || ms->chosen_level >= rec->n_levels ||
+  int32_t at = ms->latest; /* the last run's choice */
+  if (!(s_per_lhv >= 0.0) || !ms->chosen[at]) return 0;
+  int32_t chosen_col = ms->chosen_col[at], chosen_level = ms->chosen_level[at];
+  const hev__column *col = &cols[chosen_col];
+  const hev__cand_record *rec = &ms->cols[chosen_col];
+  if (rec->n_levels != col->n_levels || rec->dead || chosen_level >= rec->n_levels ||
       !(col->fuel_factor > 0.0 && col->fuel_factor < INFINITY))
     return 0;
   hev__pick_rule rule = rule_of(col, sup, ice, s_per_lhv);
   hev__cand x;
-  hev__hybrid_replay_level(pt, hs, col, rec, ms->chosen_level, &x);
+  hev__hybrid_replay_level(pt, hs, col, rec, chosen_level, &x);
   return first_pass_bound(&rule, x.feasible, x.preferred, x.fuel_g_per_s, x.battery_chem_W, x.ice_power_W,
                           x.battery_power_W, bound);
 }
