@@ -66,7 +66,7 @@ hev__memo_step *hev__memo_step_at(hev__memo *m, int32_t k, const hev__demand *d,
   return s;
 }
 
-void hev__memo_keep(hev__memo *m, hev__memo_step *s, int32_t col, int32_t n_levels, int dead,
+void hev__memo_keep(hev__memo *m, hev__memo_step *s, int32_t col, int32_t n_levels, int dead, int slim,
                     const hev__cand_soa *ws) {
   if (!s || col < 0 || col >= s->n_cols || n_levels <= 0 || s->cols[col].n_levels) return;
   if (dead) {
@@ -78,6 +78,20 @@ void hev__memo_keep(hev__memo *m, hev__memo_step *s, int32_t col, int32_t n_leve
   /* whole blocks of four (the lanes past the column's end are copied from
    * the search's arrays, which hold whole blocks, and never read) */
   size_t nb = ((size_t)n_levels + 3) / 4;
+  if (slim) {
+    hev__cand_slim *sb = take(m, nb * sizeof *sb);
+    if (!sb) return;
+    for (size_t k = 0; k < nb; k++)
+      for (size_t q = 0; q < 4; q++) {
+        size_t l = 4 * k + q;
+        sb[k].battery_power_W[q] = ws->battery_power_W[l];
+        sb[k].mech[q] = (ws->mech[l] & 3) | ws->gear[l] << 2;
+      }
+    s->cols[col].slim = sb;
+    s->cols[col].n_levels = n_levels;
+    m->recorded++;
+    return;
+  }
   hev__cand_block *b = take(m, nb * sizeof *b);
   if (!b) return;
   for (size_t k = 0; k < nb; k++)

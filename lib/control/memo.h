@@ -64,8 +64,10 @@ hev__memo_step *hev__memo_step_at(hev__memo *m, int32_t k, const hev__demand *d,
 /* 1 if step k has an entry (a run reached it) for demand d. */
 int hev__memo_seen(const hev__memo *m, int32_t k, const hev__demand *d);
 /* Record column col (n_levels candidates, costed into ws; dead: the column
- * was dead, nothing else is kept) of step s, if there is room. */
-void hev__memo_keep(hev__memo *m, hev__memo_step *s, int32_t col, int32_t n_levels, int dead,
+ * was dead, nothing else is kept; slim: its fuel and ICE power are its grid
+ * row's, hev__hybrid_slim_row, and are not kept) of step s, if there is
+ * room. */
+void hev__memo_keep(hev__memo *m, hev__memo_step *s, int32_t col, int32_t n_levels, int dead, int slim,
                     const hev__cand_soa *ws);
 
 /* Step s's record of candidate `level` of column col, if it is one of those

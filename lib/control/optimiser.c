@@ -164,7 +164,7 @@ static int sweep(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column *c
     if (!replay) hev__hybrid_deepen(pt, hs, col); /* costed: in full, if laid out in outline */
     int dead = replay ? rec->dead : col->dead;
     if (dead) { /* every candidate infeasible (a machine beyond its speed limit): nothing to cost or offer */
-      if (rec && !replay) hev__memo_keep(memo, ms, c, col->n_levels, 1, ws);
+      if (rec && !replay) hev__memo_keep(memo, ms, c, col->n_levels, 1, 0, ws);
       continue;
     }
     if (replay) {
@@ -173,7 +173,7 @@ static int sweep(const hev__powertrain *pt, hev__hybrid_step *hs, hev__column *c
     } else {
       /* a column recorded is costed in full */
       int any = hev__hybrid_eval_column(pt, hs, col, rec ? NULL : bound, ws);
-      if (rec) hev__memo_keep(memo, ms, c, col->n_levels, 0, ws);
+      if (rec) hev__memo_keep(memo, ms, c, col->n_levels, 0, hev__hybrid_slim_row(pt, col) != NULL, ws);
       if (!any) continue; /* nothing feasible to pick */
     }
     /* Pass k's best so far: an infinite cost is none (every cost offered

@@ -321,19 +321,25 @@ int LANE_ENTRY(hev__hybrid_replay_column)(const hev__powertrain *pt, const hev__
                                           const hev__cand_record *rec, const hev__cost_bound *bound,
                                           const hev__cand_soa *out) {
   int32_t n = rec->n_levels;
-  hev__vd factor = hev__splat(c->fuel_factor);
+  hev__vd factor = hev__splat(c->fuel_factor), w_ice = hev__splat(c->w_ice);
   hev__vm any = hev__false();
+  /* a slim record: the fuel and ICE power from the grid row's tables */
+  const hev__grid_row *g = rec->slim ? hev__hybrid_slim_row(pt, c) : NULL;
+  int split = c->kind == HEV__COL_SPLIT;
   for (int32_t l = 0; l < n; l += LANES) {
-    const hev__cand_block *blk = &rec->blocks[l / LANES];
+    const hev__cand_block *blk = g ? NULL : &rec->blocks[l / LANES];
+    const hev__cand_slim *sb = g ? &rec->slim[l / LANES] : NULL;
+    const char *at = g ? (const char *)sb : (const char *)blk;
+    const int32_t *mech = g ? sb->mech : blk->mech;
     /* the records are read in the order the first run wrote them: ahead
      * is what comes next (this column's or the next one's) */
-    __builtin_prefetch((const char *)blk + 1024);
-    __builtin_prefetch((const char *)blk + 1088);
+    __builtin_prefetch(at + 1024);
+    __builtin_prefetch(at + 1088);
     hk_cand_v r;
-    hev__vm mech_f = hev__mask_bit(blk->mech, 1), mech_p = hev__mask_bit(blk->mech, 2);
-    r.fuel_map_g_per_s = hev__load(blk->fuel_map_g_per_s);
+    hev__vm mech_f = hev__mask_bit(mech, 1), mech_p = hev__mask_bit(mech, 2);
+    r.fuel_map_g_per_s = g ? hev__load(g->fuel + l) : hev__load(blk->fuel_map_g_per_s);
     r.fuel_g_per_s = factor * r.fuel_map_g_per_s;
-    r.battery_power_W = hev__load(blk->battery_power_W);
+    r.battery_power_W = hev__load(g ? sb->battery_power_W : blk->battery_power_W);
     r.feasible = mech_f;
     if (bound) r.feasible = beyond_v(bound, &r);
     if (!hev__any(r.feasible)) { /* the pick reads nothing else of a block with no lane feasible */
@@ -344,10 +350,11 @@ int LANE_ENTRY(hev__hybrid_replay_column)(const hev__powertrain *pt, const hev__
     r.preferred = mech_p;
     r.battery_chem_W = hev__splat(0.0);
     battery_v(pt, hs, &r);
-    r.ice_power_W = hev__load(blk->ice_power_W);
+    /* the split's ICE power as split_plan_v makes it, T w_ice */
+    r.ice_power_W = !g ? hev__load(blk->ice_power_W) : split ? hev__load(g->t_ice + l) * w_ice : hev__load(g->p_ice + l);
     put_v(&r, mech_f, mech_p, l, out);
-    __m128i g = _mm_srai_epi32(_mm_loadu_si128((const __m128i *)(const void *)blk->mech), 2);
-    _mm_storeu_si128((__m128i *)(void *)(out->gear + l), g);
+    __m128i gear = _mm_srai_epi32(_mm_loadu_si128((const __m128i *)(const void *)mech), 2);
+    _mm_storeu_si128((__m128i *)(void *)(out->gear + l), gear);
     /* the lanes past the column's end are never read: not counted */
     any = hev__or(any, hev__and(r.feasible, hev__lt(hev__iota(l), hev__splat((double)n))));
   }

@@ -421,6 +421,26 @@ static const hev__grid_row *grid_row(const hev__powertrain *pt, int32_t split, i
   return pt->grid[split] && i >= 0 ? &pt->grid[split][i] : NULL;
 }
 
+const hev__grid_row *hev__hybrid_slim_row(const hev__powertrain *pt, const hev__column *c) {
+  if (c->kind == HEV__COL_SPLIT) return grid_row(pt, 1, c->grid_speed);
+  if (c->kind == HEV__COL_SERIES && c->n_tractions == 1) return grid_row(pt, 0, c->grid_speed);
+  return NULL;
+}
+
+/* A recorded candidate's map fuel and ICE power: its block's, or for a slim
+ * record its grid row's at level l (the split's ICE power as split_plan
+ * makes it, T w_ice). */
+static void recorded_ice(const hev__column *c, const hev__cand_record *rec, const hev__grid_row *g, int32_t l,
+                         double *fuel_map, double *ice_power) {
+  if (rec->slim) {
+    *fuel_map = g->fuel[l];
+    *ice_power = c->kind == HEV__COL_SPLIT ? g->t_ice[l] * c->w_ice : g->p_ice[l];
+  } else {
+    *fuel_map = rec->blocks[l / 4].fuel_map_g_per_s[l % 4];
+    *ice_power = rec->blocks[l / 4].ice_power_W[l % 4];
+  }
+}
+
 /* Column c of the step's outline in full: what depends on its speeds (the
  * ICE's map row and full load, its machines' nodes, a split's planetary
  * machine), from the outline's kind, mode, gear and speeds alone. */
@@ -937,13 +957,14 @@ int hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *h
 
 void hev__hybrid_replay_level(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
                               const hev__cand_record *rec, int32_t level, hev__cand *out) {
-  const hev__cand_block *blk = &rec->blocks[level / 4];
-  int32_t q = level % 4, m = blk->mech[q];
+  int32_t q = level % 4, m = rec->slim ? rec->slim[level / 4].mech[q] : rec->blocks[level / 4].mech[q];
+  double fuel_map, ice_power;
+  recorded_ice(c, rec, rec->slim ? hev__hybrid_slim_row(pt, c) : NULL, level, &fuel_map, &ice_power);
   memset(out, 0, sizeof *out);
   out->gear = m >> 2;
-  out->fuel_g_per_s = c->fuel_factor * blk->fuel_map_g_per_s[q];
-  out->ice_power_W = blk->ice_power_W[q];
-  out->battery_power_W = blk->battery_power_W[q];
+  out->fuel_g_per_s = c->fuel_factor * fuel_map;
+  out->ice_power_W = ice_power;
+  out->battery_power_W = rec->slim ? rec->slim[level / 4].battery_power_W[q] : rec->blocks[level / 4].battery_power_W[q];
   if (!(m & 1)) return;
   hk_cand_1 r; /* as hev__hybrid_replay_column */
   r.feasible = 1;
@@ -962,15 +983,17 @@ int hev__hybrid_replay_column(const hev__powertrain *pt, const hev__hybrid_step 
   if (lanes) return lanes - 1;
 #endif
   int any = 0;
+  const hev__grid_row *g = rec->slim ? hev__hybrid_slim_row(pt, c) : NULL;
   for (int32_t l = 0; l < rec->n_levels; l++) { /* the battery as in hev__hybrid_eval_column */
-    const hev__cand_block *blk = &rec->blocks[l / 4];
-    int32_t q = l % 4, m = blk->mech[q];
-    double bp = blk->battery_power_W[q];
+    int32_t q = l % 4, m = rec->slim ? rec->slim[l / 4].mech[q] : rec->blocks[l / 4].mech[q];
+    double bp = rec->slim ? rec->slim[l / 4].battery_power_W[q] : rec->blocks[l / 4].battery_power_W[q];
+    double fuel_map, ice_power;
+    recorded_ice(c, rec, g, l, &fuel_map, &ice_power);
     out->mech[l] = m & 3;
     out->gear[l] = m >> 2;
-    out->fuel_map_g_per_s[l] = blk->fuel_map_g_per_s[q];
-    out->fuel_g_per_s[l] = c->fuel_factor * blk->fuel_map_g_per_s[q];
-    out->ice_power_W[l] = blk->ice_power_W[q];
+    out->fuel_map_g_per_s[l] = fuel_map;
+    out->fuel_g_per_s[l] = c->fuel_factor * fuel_map;
+    out->ice_power_W[l] = ice_power;
     out->battery_power_W[l] = bp;
     if (!(m & 1) || hev__replay_beyond(bound, out->fuel_g_per_s[l], bp)) {
       out->feasible[l] = out->preferred[l] = 0;

@@ -205,10 +205,18 @@ typedef struct hev__cand_block {
   double fuel_map_g_per_s[4], ice_power_W[4], battery_power_W[4];
   int32_t mech[4];
 } hev__cand_block;
+/* A grid column's blocks (hev__hybrid_slim_row): its fuel rates and ICE
+ * powers are the grid row's at each level, as the search took them, so
+ * only the rest is kept (48 bytes a block instead of 112). */
+typedef struct hev__cand_slim {
+  double battery_power_W[4];
+  int32_t mech[4];
+} hev__cand_slim;
 typedef struct hev__cand_record {
   int32_t n_levels;         /* 0: none recorded */
   int32_t dead;             /* the column was dead (hev__column.dead): no blocks */
-  hev__cand_block *blocks;  /* ceil(n_levels / 4) */
+  hev__cand_block *blocks;  /* ceil(n_levels / 4); NULL in a slim record */
+  hev__cand_slim *slim;     /* ceil(n_levels / 4) of a grid column; else NULL */
 } hev__cand_record;
 
 enum hev__column_kind {
@@ -274,6 +282,12 @@ typedef struct hev__grid_row {
                             * fuel); series of (the power the generators give, fuel) over the feasible levels */
   int32_t n_hull;
 } hev__grid_row;
+
+/* The grid row whose tables hold column c's fuel rate and ICE power at
+ * every level (a split column, a series column with one traction part:
+ * level k is the row's entry k), for a slim record; NULL for any other
+ * column. In outline too. */
+const hev__grid_row *hev__hybrid_slim_row(const hev__powertrain *pt, const hev__column *c);
 
 /* A split column's planetary factors at ICE speed w_ice and final-drive
  * speed w_fd: the planetary machine's speed (eq. 6), its torque per ICE

@@ -104,9 +104,10 @@ int hev__run_cycle(struct hev_vehicle *v, const struct hev_cycle *c, const hev__
   return HEV_OK;
 }
 
-/* The memo's pool is control.cs_memo_MiB (v->memo_bytes): a WLTC of the
- * presets needs 6 MiB (the parallel hybrids) to 52 MiB (the power split's 25
- * ICE speeds); the steps beyond are costed in full. The pool is taken, not
+/* The memo's pool is control.cs_memo_MiB (v->memo_bytes): a
+ * charge-sustaining WLTC of the presets took 4.7 MiB (series-parallel) to
+ * 13.3 MiB (the power split's 25 ICE speeds, slim records); the steps
+ * beyond are costed in full. The pool is taken, not
  * cleared: with an allocator that maps pages on first use only the part
  * used is resident. It stays with the vehicle, so that the next search does
  * not map it again. */

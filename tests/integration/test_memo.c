@@ -153,16 +153,27 @@ static void memo_keys_and_room(void **state) {
   double fuel[N], p[N], bp[N];
   for (int l = 0; l < N; l++) fuel[l] = 0.1 * l, p[l] = 1000.0 * l, bp[l] = -500.0 * l;
   hev__cand_soa ws = {zero, zero, gear, fuel, bp, bp, p, flags, fuel, NULL};
-  hev__memo_keep(m, s, 0, 6, 0, &ws);
+  hev__memo_keep(m, s, 0, 6, 0, 0, &ws);
   assert_int_equal(s->cols[0].n_levels, 6);
   assert_int_equal(s->cols[0].dead, 0);
   assert_int_equal(s->cols[0].blocks[1].mech[1], 3 | 2 << 2);
   assert_true(s->cols[0].blocks[1].battery_power_W[0] == -2000.0);
   assert_int_equal(m->recorded, 1);
-  hev__memo_keep(m, s, 0, 6, 0, &ws); /* kept once */
+  hev__memo_keep(m, s, 0, 6, 0, 0, &ws); /* kept once */
   assert_int_equal(m->recorded, 1);
+  assert_null(s->cols[0].slim);
+  /* a grid column's: the terminal power and the flags only, in 48 bytes a block */
+  size_t used = m->used;
+  hev__memo_keep(m, s, 1, 6, 0, 1, &ws);
+  assert_null(s->cols[1].blocks);
+  assert_non_null(s->cols[1].slim);
+  assert_int_equal(s->cols[1].slim[1].mech[1], 3 | 2 << 2);
+  assert_true(s->cols[1].slim[1].battery_power_W[0] == -2000.0);
+  assert_true(m->used - used <= 2 * sizeof(hev__cand_slim) + 63);
+  assert_int_equal(m->recorded, 2);
+  s->cols[1].n_levels = 0, s->cols[1].slim = NULL;
   /* until the pool is full */
-  for (int k = 0; k < 100; k++) hev__memo_keep(m, s, 1, 8, 0, &ws), s->cols[1].n_levels = 0;
+  for (int k = 0; k < 100; k++) hev__memo_keep(m, s, 1, 8, 0, 0, &ws), s->cols[1].n_levels = 0;
   assert_true(m->used <= m->cap);
   int64_t kept = m->recorded;
   assert_true(kept > 2 && kept < 100);
