@@ -198,7 +198,7 @@
   NUM(CTRL_ICE_SPEEDS, "control.ice_speeds", "1", HEV__DERIVED, 2.0, 64.0, HEV__INT, \
       "ICE speeds from idle to rated speed in the candidate grid of series and power-split modes. Default: 25 for a power split, 12 otherwise (the grid-convergence study of docs/model/hybrid.md).") \
   NUM(CTRL_CS_MEMO, "control.cs_memo_MiB", "MiB", 64.0, 0.0, 2048.0, HEV__INT, \
-      "Most memory a charge-sustaining search, or a test procedure, keeps of its candidates for its later runs (docs/model/hybrid.md, the search's memo): address space, of which a cycle uses what it needs (2 to 52 MiB for the presets on US06 and WLTC); the steps beyond it are costed in full. 0: no memo. The results do not depend on it.") \
+      "Most memory a charge-sustaining search, or a test procedure, keeps of its candidates for its later runs (docs/model/hybrid.md, the search's memo): address space, of which a cycle uses what it needs (2 to 19 MiB for the presets on US06, WLTC and the WLTP procedure); the steps beyond it are costed in full. 0: no memo. The results do not depend on it.") \
   NUM(SUP_MAX_EP, "supervisor.max_ep_kW", "kW", HEV__DERIVED, 0.0, 5000.0, 0, \
       "MAX_EP of fig. 6: highest motive power for electric propulsion. Default: the rated power of the machines that drive in electric mode.") \
   NUM(SUP_MAX_NO_EA, "supervisor.max_no_ea_kW", "kW", HEV__DERIVED, 0.0, 5000.0, 0, \
