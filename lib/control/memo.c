@@ -116,8 +116,13 @@ const hev__op_record *hev__memo_chosen(const hev__memo_step *s, int32_t col, int
 
 hev__op_record *hev__memo_choose(hev__memo *m, hev__memo_step *s, int32_t col, int32_t level) {
   if (!s || col < 0 || col >= s->n_cols) return NULL;
-  /* the place after the latest (the older record, or a free one), else any
-   * that has room */
+  for (int k = 0; k < HEV__MEMO_CHOSEN; k++) /* kept already (a search that laid the step out in full): that place */
+    if (s->chosen[k] && s->chosen_col[k] == col && s->chosen_level[k] == level) {
+      s->latest = k;
+      return s->chosen[k];
+    }
+  /* the place after the latest (the older record, or a free one), else the
+   * latest's when the pool has no room */
   int k = s->chosen[s->latest] ? (s->latest + 1) % HEV__MEMO_CHOSEN : s->latest;
   if (!s->chosen[k] && !(s->chosen[k] = take(m, sizeof *s->chosen[k]))) {
     k = s->latest; /* the pool is full: the latest's place, if it has one */

@@ -74,8 +74,9 @@ void hev__memo_keep(hev__memo *m, hev__memo_step *s, int32_t col, int32_t n_leve
  * kept there; else NULL. */
 const hev__op_record *hev__memo_chosen(const hev__memo_step *s, int32_t col, int32_t level);
 /* Room for the record of step s's chosen candidate (col, level), to be
- * filled by hev__hybrid_eval_kept; it becomes the latest, in a free place
- * or the older one's. NULL if there is no room at all. */
+ * filled by hev__hybrid_eval_kept; it becomes the latest: its own place if
+ * it is kept already, else a free place or the older one's (the latest's
+ * when the pool is full). NULL if there is no room at all. */
 hev__op_record *hev__memo_choose(hev__memo *m, hev__memo_step *s, int32_t col, int32_t level);
 
 #endif /* HEV_CONTROL_MEMO_H */

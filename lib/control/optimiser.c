@@ -91,7 +91,7 @@ static int first_pass_bound(const hev__pick_rule *rule, int32_t feasible, int32_
 static int seed_bound(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *cols,
                       const hev__sup_decision *sup, const hev__ice_decision *ice, double s_per_lhv,
                       const hev__memo_step *ms, hev__cost_bound *bound) {
-  int32_t at = ms->latest; /* the last run's choice */
+  int32_t at = ms->latest; /* the choice kept last (a run that replayed the older one keeps it as it was) */
   if (!(s_per_lhv >= 0.0) || !ms->chosen[at]) return 0;
   int32_t chosen_col = ms->chosen_col[at], chosen_level = ms->chosen_level[at];
   const hev__column *col = &cols[chosen_col];

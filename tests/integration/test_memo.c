@@ -130,6 +130,54 @@ static void replay_changes_nothing(void **state) {
   hev_context_destroy(ctx);
 }
 
+/* A step's chosen candidates: two kept, the latest marked; a third takes
+ * the older one's place, one kept already keeps its place, and with the
+ * pool full a new one takes the latest's place. */
+static void memo_keeps_two_choices(void **state) {
+  (void)state;
+  hev__alloc a = hev__alloc_default();
+  hev__demand d = {10.0, 500.0, 5000.0};
+  hev__memo *m = hev__memo_create(&a, 2, 1 << 16);
+  assert_non_null(m);
+  hev__memo_step *s = hev__memo_step_at(m, 0, &d, 0.0, 2);
+  assert_non_null(s);
+  assert_null(hev__memo_chosen(s, 0, 3));
+  hev__op_record *r1 = hev__memo_choose(m, s, 0, 3), *r2 = hev__memo_choose(m, s, 1, 5);
+  assert_non_null(r1);
+  assert_non_null(r2);
+  assert_true(r1 != r2);
+  assert_ptr_equal(hev__memo_chosen(s, 0, 3), r1); /* the older one is still found */
+  assert_ptr_equal(hev__memo_chosen(s, 1, 5), r2);
+  assert_int_equal(s->chosen_col[s->latest], 1);
+  assert_ptr_equal(hev__memo_choose(m, s, 0, 3), r1); /* kept already: its place, now the latest */
+  assert_int_equal(s->chosen_col[s->latest], 0);
+  assert_ptr_equal(hev__memo_chosen(s, 1, 5), r2);
+  assert_ptr_equal(hev__memo_choose(m, s, 1, 7), r2); /* a third: the older one's place */
+  assert_null(hev__memo_chosen(s, 1, 5));
+  assert_ptr_equal(hev__memo_chosen(s, 0, 3), r1);
+  assert_ptr_equal(hev__memo_chosen(s, 1, 7), r2);
+  assert_ptr_equal(hev__memo_choose(m, s, 1, 7), r2); /* the latest again: the other one stays */
+  assert_ptr_equal(hev__memo_chosen(s, 0, 3), r1);
+  assert_null(hev__memo_choose(m, s, -1, 0)); /* no such column */
+  assert_null(hev__memo_choose(m, s, 2, 0));
+  hev__memo_destroy(&a, m);
+  /* a pool with room for one step's columns and one chosen record: the
+   * second choice takes the first one's place; a step with no room for
+   * any gets none */
+  assert_true(2 * sizeof(hev__cand_record) <= 64);
+  m = hev__memo_create(&a, 2, 64 + sizeof(hev__op_record));
+  assert_non_null(m);
+  s = hev__memo_step_at(m, 0, &d, 0.0, 2);
+  assert_non_null(s);
+  r1 = hev__memo_choose(m, s, 0, 3);
+  assert_non_null(r1);
+  assert_ptr_equal(hev__memo_choose(m, s, 1, 5), r1);
+  assert_null(hev__memo_chosen(s, 0, 3));
+  assert_ptr_equal(hev__memo_chosen(s, 1, 5), r1);
+  assert_null(hev__memo_step_at(m, 1, &d, 0.0, 2)); /* no room for the next step's columns */
+  hev__memo_destroy(&a, m);
+}
+
 /* The memo's own rules: a step's entry exists for its first demand only,
  * a full pool records nothing more, a clear forgets everything. */
 static void memo_keys_and_room(void **state) {
@@ -720,6 +768,7 @@ static void memo_size_key(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(memo_keys_and_room),
+      cmocka_unit_test(memo_keeps_two_choices),
       cmocka_unit_test(outline_matches_the_full_layout),
       cmocka_unit_test(replay_changes_nothing),
       cmocka_unit_test(search_with_and_without),

@@ -109,6 +109,17 @@ static int32_t check_demand(fixture *f, double v_kmh, double p_kW, double soc, i
                memcmp(&op->battery_power_W, &v->cand.battery_power_W[l], sizeof(double)) == 0 &&
                memcmp(&op->battery_chem_W, &v->cand.battery_chem_W[l], sizeof(double)) == 0 &&
                memcmp(&op->ice_power_W, &v->cand.ice_power_W[l], sizeof(double)) == 0;
+      /* what a memo's record keeps of it (the fuel factor here is 1: the
+       * map's fuel is the fuel), and a grid column's fuel and ICE power
+       * are its grid row's, which a slim record replays */
+      if (same && op->feasible) {
+        const hev__grid_row *g = hev__hybrid_slim_row(pt, col);
+        double g_ice = !g ? 0.0 : col->kind == HEV__COL_SPLIT ? g->t_ice[l] * col->w_ice : g->p_ice[l];
+        same = memcmp(&op->fuel_g_per_s, &v->cand.fuel_map_g_per_s[l], sizeof(double)) == 0 &&
+               (v->cand.mech[l] & 1) && (!op->preferred || (v->cand.mech[l] & 2)) &&
+               (!g || (memcmp(&g->fuel[l], &v->cand.fuel_map_g_per_s[l], sizeof(double)) == 0 &&
+                       memcmp(&g_ice, &v->cand.ice_power_W[l], sizeof(double)) == 0));
+      }
       dead_infeasible += col->dead;
       if (col->dead) assert_false(op->feasible);
       if (!same)
