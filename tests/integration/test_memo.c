@@ -48,11 +48,13 @@ static void same_traces(const hev_state *a, const hev_state *b, int64_t n, const
                b[k].soc, a[k].fuel_rate_g_per_s, b[k].fuel_rate_g_per_s);
 }
 
-static void run_pair(hev_context *ctx, const char *preset, const char *cycle_name, int32_t ice_start, int lanes1,
+/* lanes: the search's width, 0 for the processor's (hev__hybrid_lanes_available), else 1, 4 or 8 (supported) */
+static void run_pair(hev_context *ctx, const char *preset, const char *cycle_name, int32_t ice_start, int32_t lanes,
                      int32_t repeat) {
-  char what[160];
+  char what[160], width[16];
+  snprintf(width, sizeof width, "%s", lanes == 1 ? "scalar" : lanes ? (lanes == 4 ? "4 lanes" : "8 lanes") : "lanes");
   snprintf(what, sizeof what, "%s over %s x%d, ice_start %d, %s", preset, cycle_name, (int)repeat, (int)ice_start,
-           lanes1 ? "scalar" : "lanes");
+           width);
   hev_cycle *c;
   assert_int_equal(hev_cycle_builtin(ctx, cycle_name, &c), HEV_OK);
   hev_cycle_info info = HEV_CYCLE_INFO_INIT;
@@ -67,7 +69,7 @@ static void run_pair(hev_context *ctx, const char *preset, const char *cycle_nam
   assert_int_equal(hev_spec_from_preset(ctx, preset, &s), HEV_OK);
   hev_vehicle *v;
   assert_int_equal(hev_vehicle_create(ctx, s, &v), HEV_OK);
-  if (lanes1) v->pt.lanes = 1;
+  if (lanes) v->pt.lanes = lanes;
   hev_run_options o = HEV_RUN_OPTIONS_INIT;
   o.ice_start = ice_start;
   o.repeat = repeat;
@@ -92,7 +94,7 @@ static void run_pair(hev_context *ctx, const char *preset, const char *cycle_nam
   assert_int_equal(hev_spec_set(s, "ecms.s_const", a.s_const), HEV_OK);
   hev_vehicle *w;
   assert_int_equal(hev_vehicle_create(ctx, s, &w), HEV_OK);
-  if (lanes1) w->pt.lanes = 1;
+  if (lanes) w->pt.lanes = lanes;
   o.charge_sustaining = 0;
   o.trace = tb;
   assert_int_equal(hev_run(w, c, &o, &b, NULL, NULL), HEV_OK);
@@ -102,9 +104,9 @@ static void run_pair(hev_context *ctx, const char *preset, const char *cycle_nam
       memcmp(&a.co2_g_per_km, &b.co2_g_per_km, sizeof a.co2_g_per_km))
     fail_msg("%s: fuel %.17g / %.17g g, SoC %.17g / %.17g", what, a.fuel_g, b.fuel_g, a.soc_end, b.soc_end);
   assert_int_equal(a.trace_deficit_steps, b.trace_deficit_steps);
-  printf("%-27s %-6s x%d %s ice_start %d: %d runs, %lld columns replayed, %lld recorded, %lld steps on an outline, "
+  printf("%-27s %-6s x%d %-7s ice_start %d: %d runs, %lld columns replayed, %lld recorded, %lld steps on an outline, "
          "%lld chosen replayed, %.2f MiB, %d deficit steps\n",
-         preset, cycle_name, (int)repeat, lanes1 ? "scalar" : "lanes ", (int)ice_start, (int)a.cs_runs,
+         preset, cycle_name, (int)repeat, width, (int)ice_start, (int)a.cs_runs,
          (long long)v->memo->replayed, (long long)v->memo->recorded, (long long)v->memo->outlined,
          (long long)v->memo->chosen_replayed, (double)v->memo->used / 1048576.0, (int)a.trace_deficit_steps);
   hev_vehicle_destroy(w);
@@ -125,8 +127,14 @@ static void replay_changes_nothing(void **state) {
   run_pair(ctx, "parallel-full-suv", "wltc3b", HEV_ICE_START_COLD, 0, 1);
   run_pair(ctx, "powersplit-full-hatchback", "us06", HEV_ICE_START_HOT, 0, 1); /* deficit steps */
   run_pair(ctx, "parallel-phev-suv", "hwfet", HEV_ICE_START_COLD, 0, 2); /* a drive's records serve the next */
-  /* the scalar code's replay */
+  /* the scalar code's replay, and the widths the processor has besides its own */
   run_pair(ctx, "parallel-full-suv", "us06", HEV_ICE_START_COLD, 1, 1);
+  for (int32_t lanes = 4; lanes <= 8; lanes += 4)
+    if (hev__hybrid_lanes_supported(lanes) && lanes != hev__hybrid_lanes_available()) {
+      run_pair(ctx, "parallel-full-suv", "us06", HEV_ICE_START_COLD, lanes, 1);
+      run_pair(ctx, "powersplit-full-hatchback", "us06", HEV_ICE_START_COLD, lanes, 1); /* slim records */
+      run_pair(ctx, "series-rex-hatchback", "us06", HEV_ICE_START_COLD, lanes, 1);
+    }
   hev_context_destroy(ctx);
 }
 
