@@ -1,8 +1,8 @@
 /* The cost of a hybrid's candidates (eqs. 1-7, A7-A12), written once over
  * lanes: HK_LANES 1 in hybrid.c (the full evaluation of one candidate, with
  * its details in op, and the search where no lanes are built) and
- * HK_LANES HEV__LANES in column_lanes.h (a column's candidates four at a
- * time, nothing but what the optimiser needs). A branch of the scalar
+ * HK_LANES HEV__LANES in column_lanes.h (a column's candidates four or
+ * eight at a time, nothing but what the optimiser needs). A branch of the scalar
  * model that depends on the candidate is a select here: both sides are
  * computed and the lane keeps the one the scalar code takes, so every lane
  * has the bits of the scalar evaluation (tests/unit/test_candidates.c).
