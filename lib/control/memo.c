@@ -78,30 +78,21 @@ void hev__memo_keep(hev__memo *m, hev__memo_step *s, int32_t col, int32_t n_leve
   /* whole blocks of four (the lanes past the column's end are copied from
    * the search's arrays, which hold whole blocks, and never read) */
   size_t nb = ((size_t)n_levels + 3) / 4;
-  if (slim) {
-    hev__cand_slim *sb = take(m, nb * sizeof *sb);
-    if (!sb) return;
-    for (size_t k = 0; k < nb; k++)
-      for (size_t q = 0; q < 4; q++) {
-        size_t l = 4 * k + q;
-        sb[k].battery_power_W[q] = ws->battery_power_W[l];
-        sb[k].mech[q] = (ws->mech[l] & 3) | ws->gear[l] << 2;
-      }
-    s->cols[col].slim = sb;
-    s->cols[col].n_levels = n_levels;
-    m->recorded++;
-    return;
-  }
-  hev__cand_block *b = take(m, nb * sizeof *b);
-  if (!b) return;
+  /* a grid column's slim record: its fuel and ICE power are its row's */
+  hev__cand_slim *sb = slim ? take(m, nb * sizeof *sb) : NULL;
+  hev__cand_block *b = slim ? NULL : take(m, nb * sizeof *b);
+  if (!sb && !b) return;
   for (size_t k = 0; k < nb; k++)
     for (size_t q = 0; q < 4; q++) {
       size_t l = 4 * k + q;
-      b[k].fuel_map_g_per_s[q] = ws->fuel_map_g_per_s[l];
-      b[k].ice_power_W[q] = ws->ice_power_W[l];
-      b[k].battery_power_W[q] = ws->battery_power_W[l];
-      b[k].mech[q] = (ws->mech[l] & 3) | ws->gear[l] << 2;
+      (sb ? sb[k].battery_power_W : b[k].battery_power_W)[q] = ws->battery_power_W[l];
+      (sb ? sb[k].mech : b[k].mech)[q] = (ws->mech[l] & 3) | ws->gear[l] << 2;
+      if (b) {
+        b[k].fuel_map_g_per_s[q] = ws->fuel_map_g_per_s[l];
+        b[k].ice_power_W[q] = ws->ice_power_W[l];
+      }
     }
+  s->cols[col].slim = sb;
   s->cols[col].blocks = b;
   s->cols[col].n_levels = n_levels;
   m->recorded++;

@@ -427,18 +427,29 @@ const hev__grid_row *hev__hybrid_slim_row(const hev__powertrain *pt, const hev__
   return NULL;
 }
 
-/* A recorded candidate's map fuel and ICE power: its block's, or for a slim
- * record its grid row's at level l (the split's ICE power as split_plan
- * makes it, T w_ice). */
-static void recorded_ice(const hev__column *c, const hev__cand_record *rec, const hev__grid_row *g, int32_t l,
-                         double *fuel_map, double *ice_power) {
+/* Candidate l of a record: its flags (mech), terminal power, map fuel and
+ * ICE power; a slim record's fuel and ICE power from its grid row g (the
+ * split's ICE power as split_plan makes it, T w_ice). */
+typedef struct recorded {
+  int32_t mech;
+  double battery_power_W, fuel_map_g_per_s, ice_power_W;
+} recorded;
+
+static recorded recorded_at(const hev__column *c, const hev__cand_record *rec, const hev__grid_row *g, int32_t l) {
+  recorded x;
+  int32_t k = l / 4, q = l % 4;
   if (rec->slim) {
-    *fuel_map = g->fuel[l];
-    *ice_power = c->kind == HEV__COL_SPLIT ? g->t_ice[l] * c->w_ice : g->p_ice[l];
+    x.mech = rec->slim[k].mech[q];
+    x.battery_power_W = rec->slim[k].battery_power_W[q];
+    x.fuel_map_g_per_s = g->fuel[l];
+    x.ice_power_W = c->kind == HEV__COL_SPLIT ? g->t_ice[l] * c->w_ice : g->p_ice[l];
   } else {
-    *fuel_map = rec->blocks[l / 4].fuel_map_g_per_s[l % 4];
-    *ice_power = rec->blocks[l / 4].ice_power_W[l % 4];
+    x.mech = rec->blocks[k].mech[q];
+    x.battery_power_W = rec->blocks[k].battery_power_W[q];
+    x.fuel_map_g_per_s = rec->blocks[k].fuel_map_g_per_s[q];
+    x.ice_power_W = rec->blocks[k].ice_power_W[q];
   }
+  return x;
 }
 
 /* Column c of the step's outline in full: what depends on its speeds (the
@@ -957,14 +968,13 @@ int hev__hybrid_eval_column(const hev__powertrain *pt, const hev__hybrid_step *h
 
 void hev__hybrid_replay_level(const hev__powertrain *pt, const hev__hybrid_step *hs, const hev__column *c,
                               const hev__cand_record *rec, int32_t level, hev__cand *out) {
-  int32_t q = level % 4, m = rec->slim ? rec->slim[level / 4].mech[q] : rec->blocks[level / 4].mech[q];
-  double fuel_map, ice_power;
-  recorded_ice(c, rec, rec->slim ? hev__hybrid_slim_row(pt, c) : NULL, level, &fuel_map, &ice_power);
+  recorded x = recorded_at(c, rec, rec->slim ? hev__hybrid_slim_row(pt, c) : NULL, level);
+  int32_t m = x.mech;
   memset(out, 0, sizeof *out);
   out->gear = m >> 2;
-  out->fuel_g_per_s = c->fuel_factor * fuel_map;
-  out->ice_power_W = ice_power;
-  out->battery_power_W = rec->slim ? rec->slim[level / 4].battery_power_W[q] : rec->blocks[level / 4].battery_power_W[q];
+  out->fuel_g_per_s = c->fuel_factor * x.fuel_map_g_per_s;
+  out->ice_power_W = x.ice_power_W;
+  out->battery_power_W = x.battery_power_W;
   if (!(m & 1)) return;
   hk_cand_1 r; /* as hev__hybrid_replay_column */
   r.feasible = 1;
@@ -985,15 +995,14 @@ int hev__hybrid_replay_column(const hev__powertrain *pt, const hev__hybrid_step 
   int any = 0;
   const hev__grid_row *g = rec->slim ? hev__hybrid_slim_row(pt, c) : NULL;
   for (int32_t l = 0; l < rec->n_levels; l++) { /* the battery as in hev__hybrid_eval_column */
-    int32_t q = l % 4, m = rec->slim ? rec->slim[l / 4].mech[q] : rec->blocks[l / 4].mech[q];
-    double bp = rec->slim ? rec->slim[l / 4].battery_power_W[q] : rec->blocks[l / 4].battery_power_W[q];
-    double fuel_map, ice_power;
-    recorded_ice(c, rec, g, l, &fuel_map, &ice_power);
+    recorded x = recorded_at(c, rec, g, l);
+    int32_t m = x.mech;
+    double bp = x.battery_power_W;
     out->mech[l] = m & 3;
     out->gear[l] = m >> 2;
-    out->fuel_map_g_per_s[l] = fuel_map;
-    out->fuel_g_per_s[l] = c->fuel_factor * fuel_map;
-    out->ice_power_W[l] = ice_power;
+    out->fuel_map_g_per_s[l] = x.fuel_map_g_per_s;
+    out->fuel_g_per_s[l] = c->fuel_factor * x.fuel_map_g_per_s;
+    out->ice_power_W[l] = x.ice_power_W;
     out->battery_power_W[l] = bp;
     if (!(m & 1) || hev__replay_beyond(bound, out->fuel_g_per_s[l], bp)) {
       out->feasible[l] = out->preferred[l] = 0;
